@@ -1,0 +1,22 @@
+cmake_minimum_required(VERSION 3.20)
+project(overtop VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(OVERTOP_BUILD_TESTS "Build the C++ unit tests (ctest)" OFF)
+option(OVERTOP_NATIVE "Optimise for this CPU (-march=native) instead of the portable x86-64-v2" OFF)
+option(OVERTOP_SANITIZE "Build with AddressSanitizer and UBSan (debug builds)" OFF)
+
+# System libraries (Debian: libeigen3-dev, libhdf5-dev, libtomlplusplus-dev).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(tomlplusplus REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+add_subdirectory(cpp)

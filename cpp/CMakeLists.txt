@@ -1,0 +1,45 @@
+# Engine library: no Python in it.
+file(GLOB_RECURSE OVERTOP_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/overtop/*.cpp)
+add_library(overtop_engine STATIC ${OVERTOP_ENGINE_SOURCES})
+target_include_directories(overtop_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
+target_link_libraries(overtop_engine PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX
+                                            ${HDF5_C_LIBRARIES})
+target_compile_definitions(overtop_engine PUBLIC OVERTOP_VERSION="${PROJECT_VERSION}" ${HDF5_DEFINITIONS})
+target_compile_options(overtop_engine PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                              -Wno-sign-conversion)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  if(OVERTOP_NATIVE)
+    target_compile_options(overtop_engine PUBLIC -march=native)
+  else()
+    target_compile_options(overtop_engine PUBLIC -march=x86-64-v2)
+  endif()
+endif()
+if(OVERTOP_SANITIZE)
+  target_compile_options(overtop_engine PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(overtop_engine PUBLIC -fsanitize=address,undefined)
+endif()
+
+# Compiled command-line program.
+add_executable(overtop-run cli/overtop_run.cpp)
+target_link_libraries(overtop-run PRIVATE overtop_engine)
+target_compile_options(overtop-run PRIVATE -Wall -Wextra)
+
+# Python binding (only when built by scikit-build-core or asked for).
+if(SKBUILD)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG REQUIRED)
+  file(GLOB OVERTOP_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bindings/*.cpp)
+  pybind11_add_module(_core MODULE ${OVERTOP_BINDING_SOURCES})
+  target_link_libraries(_core PRIVATE overtop_engine)
+  install(TARGETS _core DESTINATION overtop)
+  install(TARGETS overtop-run DESTINATION ${SKBUILD_SCRIPTS_DIR})
+endif()
+
+if(OVERTOP_BUILD_TESTS)
+  enable_testing()
+  file(GLOB OVERTOP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.cpp)
+  add_executable(overtop_tests tests/main.cpp ${OVERTOP_TEST_SOURCES})
+  target_link_libraries(overtop_tests PRIVATE overtop_engine)
+  target_include_directories(overtop_tests PRIVATE /usr/include/doctest)
+  add_test(NAME engine_unit_tests COMMAND overtop_tests)
+endif()

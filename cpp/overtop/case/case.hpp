@@ -1,0 +1,136 @@
+// The case: everything a run needs, as plain data, in SI units.
+//
+// A Case is produced in exactly one place, `parse_case` (case/parse.cpp), from TOML text or a
+// toml::table (the Python binding converts a dict to a table). Every derived quantity (mass, h,
+// c0, B, ...) is computed later, once, by `resolve` (driver/resolved.hpp), never here.
+#pragma once
+
+#include <Eigen/Core>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace overtop {
+
+using Vec2 = Eigen::Vector2d;
+
+/// Thrown for any invalid case: the message starts with the key path, then the reason,
+/// e.g. "numerics.cfl: must be in (0, 1), got 1.5".
+class CaseError : public std::invalid_argument {
+ public:
+  CaseError(const std::string& key, const std::string& reason)
+      : std::invalid_argument(key + ": " + reason), key_(key) {}
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string key_;
+};
+
+enum class KernelType { WendlandC2, CubicSpline, QuinticSpline, Gaussian, Quadratic, Lucy };
+enum class DensityDiffusionType { None, MolteniColagrossi, Fourtakas };
+enum class ViscosityType { Artificial, Laminar };
+enum class BoundaryType { DBC, MonaghanKos };
+enum class IntegratorType { Symplectic, Verlet };
+enum class NeighbourSearchType { CellList, BruteForce };
+
+/// Prescribed motion of a wall (a wavemaker). `None` is a fixed wall.
+enum class MotionType { None, PistonSolitary };
+
+/// A wall or bed: a polyline, fluid on its LEFT when walking from the first point to the last.
+/// Boundary particles are laid on the solid (right) side, offset normal to each segment.
+struct WallSpec {
+  std::string name;             // optional label ("bed", "paddle")
+  std::vector<Vec2> points;     // m, at least 2, no self-crossing
+  int layers = 0;               // boundary particle layers; 0 = numerics.boundary_layers
+  MotionType motion = MotionType::None;
+};
+
+/// A region filled with fluid particles on the dp lattice.
+/// kind == Level: every point with y < level, x in [x_min, x_max], on the fluid side of the walls.
+/// kind == Polygon: every point inside the (closed) polygon.
+struct FluidRegionSpec {
+  enum class Kind { Level, Polygon };
+  Kind kind = Kind::Level;
+  double level = 0.0;  // m (Level: still-water level)
+  double x_min = 0.0, x_max = 0.0;  // m (Level)
+  std::vector<Vec2> polygon;        // m (Polygon)
+};
+
+/// Incoming wave. Only solitary waves in this version.
+struct WaveSpec {
+  enum class Type { None, Solitary };
+  enum class Method { InitialCondition, Piston };
+  enum class Theory { Rayleigh, Boussinesq };
+  Type type = Type::None;
+  Method method = Method::InitialCondition;
+  Theory theory = Theory::Rayleigh;
+  double height = 0.0;   // H, m (target crest height above still water)
+  double depth = 0.0;    // d, m (still-water depth where the wave is made); 0 = from the fluid
+  double crest_x = 0.0;  // m, initial crest position (InitialCondition)
+  double start_x = 0.0;  // m, paddle rest position (Piston)
+};
+
+struct RunupSpec {
+  bool enabled = false;
+  Vec2 slope_start{0.0, 0.0}, slope_end{0.0, 0.0};  // m, the slope line the front climbs
+  double film_thickness = 0.0;  // m, minimum water depth normal to slope; 0 = 1.0 * dp
+};
+
+struct OvertoppingSpec {
+  bool enabled = false;
+  double x = 0.0;  // m, control section (vertical line) at the crest
+};
+
+struct Numerics {
+  KernelType kernel = KernelType::WendlandC2;
+  double coefh = 1.2;      // h = coefh * sqrt(2) * dp
+  double coefsound = 20.0; // c0 = coefsound * sqrt(g * H_ref)
+  double c0 = 0.0;         // m/s; if > 0 overrides coefsound
+  double gamma = 7.0;      // Tait exponent
+  DensityDiffusionType density_diffusion = DensityDiffusionType::Fourtakas;
+  double delta = 0.1;      // density diffusion coefficient
+  ViscosityType viscosity = ViscosityType::Artificial;
+  double alpha = 0.01;     // artificial viscosity coefficient
+  BoundaryType boundary = BoundaryType::DBC;
+  int boundary_layers = 3;
+  IntegratorType integrator = IntegratorType::Symplectic;
+  int verlet_steps = 40;   // Verlet: an Euler step every N steps
+  double cfl = 0.2;
+  double dt_fixed = 0.0;   // s; > 0 disables the variable time step
+  double dt_min = 0.0;     // s; guard: the run stops if dt falls below it; 0 = 1e-4 * initial dt
+  NeighbourSearchType neighbour_search = NeighbourSearchType::CellList;
+};
+
+struct RunSpec {
+  double end_time = 1.0;         // s
+  double output_interval = 0.1;  // s between particle snapshots
+  double series_interval = 0.0;  // s between time-series samples; 0 = every 10 steps
+  int threads = 0;               // 0 = OpenMP default
+};
+
+struct Case {
+  std::string name = "case";
+  std::string source_text;  // the TOML text, stored in the output
+
+  // [fluid]
+  double rho0 = 1000.0;  // kg/m3
+  double nu = 1e-6;      // kinematic viscosity, m2/s
+  double gravity = 9.81; // m/s2, acting in -y
+
+  // [resolution]
+  double dp = 0.0;  // m
+
+  // [domain]: particles leaving this box are retired and counted
+  double x_min = 0.0, x_max = 0.0, y_min = 0.0, y_max = 0.0;  // m
+
+  std::vector<WallSpec> walls;          // [[wall]]
+  std::vector<FluidRegionSpec> fluid;   // [[fluid.region]]
+  WaveSpec wave;                        // [wave]
+  std::vector<double> gauges;           // measure.gauges: x positions (m)
+  RunupSpec runup;                      // measure.runup
+  OvertoppingSpec overtopping;          // measure.overtopping
+  Numerics numerics;                    // [numerics]
+  RunSpec run;                          // [run]
+};
+
+}  // namespace overtop

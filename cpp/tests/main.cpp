@@ -1,0 +1,3 @@
+// C++ unit tests (doctest, Debian's doctest-dev).
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include <doctest/doctest.h>
