@@ -1,0 +1,679 @@
+#include "overtop/case/parse.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "overtop/case/parameters.hpp"
+
+namespace overtop {
+namespace {
+
+// Scene limits (not parameters: they guard against impossible or runaway cases).
+constexpr double kSolitaryHeightLimit = 0.78;  // limiting H/d of a solitary wave
+constexpr double kMaxParticles = 5e7;          // domain area / dp^2 above this is refused
+constexpr double kMinCellsPerSide = 4.0;       // dp must be below min(width, height) / 4
+
+using Keys = std::vector<std::string>;
+
+// ---- key paths and messages -----------------------------------------------------------------
+
+std::string child(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+
+std::string item(const std::string& path, std::size_t i) {
+  return path + "[" + std::to_string(i) + "]";
+}
+
+std::string last_component(const std::string& key) { return key.substr(key.rfind('.') + 1); }
+
+std::string num(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  std::ostringstream s;
+  s.precision(12);
+  s << v;
+  return s.str();
+}
+
+std::string point_str(const Vec2& p) { return "[" + num(p.x()) + ", " + num(p.y()) + "]"; }
+
+std::string join(const Keys& keys, const std::string& separator) {
+  std::string out;
+  for (const std::string& k : keys) out += (out.empty() ? "" : separator) + k;
+  return out;
+}
+
+/// "string \"abc\"", "integer 3", "float 1.5", "an array", ...: what a wrong value was.
+std::string describe(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::string:
+      return "string \"" + n.as_string()->get() + "\"";
+    case toml::node_type::integer:
+      return "integer " + std::to_string(n.as_integer()->get());
+    case toml::node_type::floating_point:
+      return "float " + num(n.as_floating_point()->get());
+    case toml::node_type::boolean:
+      return std::string("boolean ") + (n.as_boolean()->get() ? "true" : "false");
+    case toml::node_type::array:
+      return "an array of " + std::to_string(n.as_array()->size());
+    case toml::node_type::table:
+      return "a table";
+    default:
+      return "a date/time";
+  }
+}
+
+[[noreturn]] void wrong_type(const toml::node& n, const std::string& path,
+                             const std::string& expected) {
+  throw CaseError(path, "expected " + expected + ", got " + describe(n));
+}
+
+void check_bounds(double v, const Bounds& b, const std::string& path) {
+  if (b.contains(v)) return;
+  const std::string allowed = b.str();
+  const bool interval = allowed[0] == '(' || allowed[0] == '[';
+  throw CaseError(path,
+                  "must be " + std::string(interval ? "in " : "") + allowed + ", got " + num(v));
+}
+
+// ---- typed values ---------------------------------------------------------------------------
+
+/// Rejects any key of `t` not in `allowed`.
+void check_keys(const toml::table& t, const std::string& path, const Keys& allowed) {
+  for (const auto& [key, value] : t) {
+    const std::string k(key.str());
+    bool known = false;
+    for (const std::string& a : allowed) known = known || a == k;
+    if (!known) throw CaseError(child(path, k), "unknown key; allowed: " + join(allowed, ", "));
+  }
+}
+
+const toml::table& as_table(const toml::node& n, const std::string& path) {
+  if (!n.is_table()) wrong_type(n, path, "a table");
+  return *n.as_table();
+}
+
+const toml::array& as_array(const toml::node& n, const std::string& path) {
+  if (!n.is_array()) wrong_type(n, path, "an array");
+  return *n.as_array();
+}
+
+/// A float; an integer is accepted. NaN and inf are rejected.
+double as_float(const toml::node& n, const std::string& path) {
+  double v = 0.0;
+  if (const auto* f = n.as_floating_point()) {
+    v = f->get();
+  } else if (const auto* i = n.as_integer()) {
+    v = static_cast<double>(i->get());
+  } else {
+    wrong_type(n, path, "a float");
+  }
+  if (!std::isfinite(v)) throw CaseError(path, "must be a finite number, got " + num(v));
+  return v;
+}
+
+/// An integer within `b` (a float is not accepted).
+int as_int(const toml::node& n, const std::string& path, const Bounds& b) {
+  const auto* i = n.as_integer();
+  if (i == nullptr) wrong_type(n, path, "an integer");
+  const std::int64_t v = i->get();
+  check_bounds(static_cast<double>(v), b, path);
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) {
+    throw CaseError(path, "integer " + std::to_string(v) + " is too large");
+  }
+  return static_cast<int>(v);
+}
+
+std::string as_text(const toml::node& n, const std::string& path) {
+  const auto* s = n.as_string();
+  if (s == nullptr) wrong_type(n, path, "a string");
+  return s->get();
+}
+
+template <class E>
+E as_enum(const toml::node& n, const std::string& path) {
+  const std::string s = as_text(n, path);
+  Keys names;
+  for (const auto& [name, value] : enum_names<E>()) {
+    if (name == s) return value;
+    names.push_back(name);
+  }
+  throw CaseError(path, "must be one of " + join(names, " | ") + ", got \"" + s + "\"");
+}
+
+std::vector<double> as_floats(const toml::node& n, const std::string& path) {
+  const toml::array& a = as_array(n, path);
+  std::vector<double> out;
+  for (std::size_t i = 0; i < a.size(); ++i) out.push_back(as_float(a[i], item(path, i)));
+  return out;
+}
+
+/// Exactly `count` numbers.
+std::vector<double> as_fixed_floats(const toml::node& n, const std::string& path, std::size_t count,
+                                    const std::string& form) {
+  if (!n.is_array() || n.as_array()->size() != count) wrong_type(n, path, form);
+  return as_floats(n, path);
+}
+
+Vec2 as_point(const toml::node& n, const std::string& path) {
+  const std::vector<double> xy = as_fixed_floats(n, path, 2, "a point [x, y]");
+  return {xy[0], xy[1]};
+}
+
+std::vector<Vec2> as_points(const toml::node& n, const std::string& path) {
+  const toml::array& a = as_array(n, path);
+  std::vector<Vec2> out;
+  for (std::size_t i = 0; i < a.size(); ++i) out.push_back(as_point(a[i], item(path, i)));
+  return out;
+}
+
+/// [min, max] with min < max.
+std::pair<double, double> as_interval(const toml::node& n, const std::string& path) {
+  const std::vector<double> v = as_fixed_floats(n, path, 2, "an interval [min, max]");
+  if (!(v[0] < v[1])) {
+    throw CaseError(
+        path, "must be [min, max] with min < max, got [" + num(v[0]) + ", " + num(v[1]) + "]");
+  }
+  return {v[0], v[1]};
+}
+
+// ---- tables ---------------------------------------------------------------------------------
+
+const toml::table& empty_table() {
+  static const toml::table empty;
+  return empty;
+}
+
+/// The sub-table `key` of `parent` (empty if absent), checked for unknown keys.
+const toml::table& section(const toml::table& parent, const std::string& parent_path,
+                           const std::string& key, const Keys& allowed) {
+  const toml::node* n = parent.get(key);
+  if (n == nullptr) return empty_table();
+  const toml::table& t = as_table(*n, child(parent_path, key));
+  check_keys(t, child(parent_path, key), allowed);
+  return t;
+}
+
+const toml::node& require(const toml::table& t, const std::string& path, const std::string& key,
+                          const std::string& what) {
+  const toml::node* n = t.get(key);
+  if (n == nullptr) throw CaseError(child(path, key), "required key missing (" + what + ")");
+  return *n;
+}
+
+/// A non-empty array of tables ([[path]]); each table is checked for unknown keys.
+std::vector<const toml::table*> tables(const toml::table& parent, const std::string& path,
+                                       const std::string& key, const Keys& allowed) {
+  const std::string where = child(path, key);
+  const std::string form = "an array of tables ([[" + where + "]])";
+  const toml::node* n = parent.get(key);
+  if (n == nullptr || (n->is_array() && n->as_array()->empty())) {
+    throw CaseError(where, "required: at least one [[" + where + "]]");
+  }
+  if (!n->is_array()) wrong_type(*n, where, form);
+  const toml::array& a = *n->as_array();
+  std::vector<const toml::table*> out;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const toml::table& t = as_table(a[i], item(where, i));
+    check_keys(t, item(where, i), allowed);
+    out.push_back(&t);
+  }
+  return out;
+}
+
+// ---- registry parameters --------------------------------------------------------------------
+// `t` is the table that holds the parameter: for "numerics.cfl", the [numerics] table.
+
+const toml::node* find_parameter(const toml::table& t, const ParameterInfo& p) {
+  const toml::node* n = t.get(last_component(p.key));
+  if (n == nullptr && p.required) {
+    throw CaseError(p.key, "required key missing (" + p.type + ", " + p.allowed + ")");
+  }
+  return n;
+}
+
+void read(const toml::table& t, const std::string& key, double& out) {
+  const ParameterInfo& p = parameter(key);
+  if (const toml::node* n = find_parameter(t, p)) {
+    out = as_float(*n, key);
+    check_bounds(out, p.bounds, key);
+  }
+}
+
+void read(const toml::table& t, const std::string& key, int& out) {
+  const ParameterInfo& p = parameter(key);
+  if (const toml::node* n = find_parameter(t, p)) out = as_int(*n, key, p.bounds);
+}
+
+void read(const toml::table& t, const std::string& key, std::string& out) {
+  if (const toml::node* n = find_parameter(t, parameter(key))) out = as_text(*n, key);
+}
+
+template <class E>
+void read(const toml::table& t, const std::string& key, E& out) {
+  if (const toml::node* n = find_parameter(t, parameter(key))) out = as_enum<E>(*n, key);
+}
+
+// ---- geometry checks ------------------------------------------------------------------------
+
+double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
+  return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+}
+
+/// p, known to be collinear with a-b, lies on the closed segment a-b.
+bool within(const Vec2& p, const Vec2& a, const Vec2& b) {
+  return std::min(a.x(), b.x()) <= p.x() && p.x() <= std::max(a.x(), b.x()) &&
+         std::min(a.y(), b.y()) <= p.y() && p.y() <= std::max(a.y(), b.y());
+}
+
+/// The closed segments a-b and c-d have a point in common.
+bool segments_touch(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  const double d1 = cross(c, d, a), d2 = cross(c, d, b);
+  const double d3 = cross(a, b, c), d4 = cross(a, b, d);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) {
+    return true;
+  }
+  return (d1 == 0 && within(a, c, d)) || (d2 == 0 && within(b, c, d)) ||
+         (d3 == 0 && within(c, a, b)) || (d4 == 0 && within(d, a, b));
+}
+
+/// Segments a-s and s-c, joined at s, fold back onto each other.
+bool segments_overlap_at_joint(const Vec2& a, const Vec2& s, const Vec2& c) {
+  return cross(s, a, c) == 0 && (a - s).dot(c - s) > 0;
+}
+
+/// Rejects a polyline (or, if `closed`, a polygon) whose segments cross: non-adjacent segments
+/// may not touch, adjacent ones may not fold back onto each other.
+void check_no_crossing(const std::vector<Vec2>& p, bool closed, const std::string& path) {
+  const std::size_t n = p.size();
+  const std::size_t segments = closed ? n : n - 1;
+  const auto end = [&](std::size_t i) { return p[(i + 1) % n]; };
+  const auto name = [&](std::size_t i) {
+    return "segment " + item(last_component(path), i) + "-" +
+           item(last_component(path), (i + 1) % n);
+  };
+  for (std::size_t i = 0; i < segments; ++i) {
+    for (std::size_t j = i + 1; j < segments; ++j) {
+      bool crossing = false;
+      if (j == i + 1) {
+        crossing = segments_overlap_at_joint(p[i], p[j], end(j));
+      } else if (i == 0 && j == segments - 1 && end(j) == p[0]) {  // closed loop: joined at p[0]
+        crossing = segments_overlap_at_joint(p[j], p[0], end(0));
+      } else {
+        crossing = segments_touch(p[i], end(i), p[j], end(j));
+      }
+      if (crossing) throw CaseError(path, name(i) + " crosses " + name(j) + " (self-crossing)");
+    }
+  }
+}
+
+void check_point_count(const std::vector<Vec2>& p, std::size_t min_count, const std::string& path) {
+  if (p.size() < min_count) {
+    throw CaseError(path, "needs at least " + std::to_string(min_count) + " points, got " +
+                              std::to_string(p.size()));
+  }
+}
+
+void check_no_zero_length(const std::vector<Vec2>& p, bool closed, const std::string& path) {
+  const std::string label = last_component(path);
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    if (p[i] == p[i - 1]) {
+      throw CaseError(item(path, i), "same point as " + item(label, i - 1) + " " + point_str(p[i]) +
+                                         " (zero-length segment)");
+    }
+  }
+  if (closed && p.back() == p.front()) {
+    throw CaseError(item(path, p.size() - 1),
+                    "same point as " + item(label, 0) +
+                        " (the polygon closes itself: do not repeat the first point)");
+  }
+}
+
+double polygon_area(const std::vector<Vec2>& p) {
+  double twice_area = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec2& a = p[i];
+    const Vec2& b = p[(i + 1) % p.size()];
+    twice_area += a.x() * b.y() - b.x() * a.y();
+  }
+  return 0.5 * twice_area;
+}
+
+void check_polygon(const std::vector<Vec2>& p, const std::string& path) {
+  check_point_count(p, 3, path);
+  check_no_zero_length(p, true, path);
+  Vec2 lo = p[0], hi = p[0];
+  for (const Vec2& q : p) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  if (std::abs(polygon_area(p)) <= 1e-12 * (hi - lo).squaredNorm()) {
+    throw CaseError(path, "has zero area (degenerate polygon)");
+  }
+  check_no_crossing(p, true, path);
+}
+
+// ---- the domain -----------------------------------------------------------------------------
+
+std::string domain_str(const Case& c) {
+  return "x in [" + num(c.x_min) + ", " + num(c.x_max) + "], y in [" + num(c.y_min) + ", " +
+         num(c.y_max) + "]";
+}
+
+bool inside_x(const Case& c, double x) { return c.x_min <= x && x <= c.x_max; }
+bool inside(const Case& c, const Vec2& p) {
+  return inside_x(c, p.x()) && c.y_min <= p.y() && p.y() <= c.y_max;
+}
+
+void check_inside_x(const Case& c, double x, const std::string& path) {
+  if (!inside_x(c, x)) {
+    throw CaseError(path, num(x) + " is outside the domain x-range [" + num(c.x_min) + ", " +
+                              num(c.x_max) + "]");
+  }
+}
+
+void check_inside(const Case& c, const std::vector<Vec2>& points, const std::string& path) {
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!inside(c, points[i])) {
+      throw CaseError(item(path, i),
+                      point_str(points[i]) + " is outside the domain (" + domain_str(c) + ")");
+    }
+  }
+}
+
+// ---- sections -------------------------------------------------------------------------------
+
+void parse_case_name(const toml::table& root, Case& c) {
+  read(section(root, "", "case", {"name"}), "case.name", c.name);
+  bool valid = !c.name.empty();
+  for (const char ch : c.name) {
+    valid = valid &&
+            (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '.' || ch == '-');
+  }
+  if (!valid) {
+    throw CaseError("case.name",
+                    "must be non-empty, only letters, digits and _ . -; got \"" + c.name + "\"");
+  }
+}
+
+void parse_resolution(const toml::table& root, Case& c) {
+  read(section(root, "", "resolution", {"dp"}), "resolution.dp", c.dp);
+}
+
+void parse_domain(const toml::table& root, Case& c) {
+  if (root.get("domain") == nullptr) {
+    throw CaseError("domain", "required: [domain] with x = [min, max] and y = [min, max]");
+  }
+  const toml::table& t = section(root, "", "domain", {"x", "y"});
+  std::tie(c.x_min, c.x_max) =
+      as_interval(require(t, "domain", "x", "[min, max] in m"), "domain.x");
+  std::tie(c.y_min, c.y_max) =
+      as_interval(require(t, "domain", "y", "[min, max] in m"), "domain.y");
+
+  const double width = c.x_max - c.x_min, height = c.y_max - c.y_min;
+  const double max_dp = std::min(width, height) / kMinCellsPerSide;
+  if (!(c.dp < max_dp)) {
+    throw CaseError("resolution.dp", "must be smaller than min(domain width, height) / " +
+                                         num(kMinCellsPerSide) + " = " + num(max_dp) + " m, got " +
+                                         num(c.dp));
+  }
+  const double particles = width * height / (c.dp * c.dp);
+  if (particles > kMaxParticles) {
+    std::ostringstream s;
+    s.precision(3);
+    s << "dp = " << c.dp << " would need about " << particles
+      << " particles (domain area / dp^2), more than the limit " << kMaxParticles;
+    throw CaseError("resolution.dp", s.str());
+  }
+}
+
+void parse_fluid_region(const toml::table& t, const std::string& path, const Case& c,
+                        FluidRegionSpec& r) {
+  const bool has_level = t.get("level") != nullptr, has_x = t.get("x") != nullptr;
+  const bool has_polygon = t.get("polygon") != nullptr;
+  if (has_polygon && (has_level || has_x)) {
+    throw CaseError(path, "give either level and x, or polygon, not both");
+  }
+  if (has_polygon) {
+    r.kind = FluidRegionSpec::Kind::Polygon;
+    r.polygon = as_points(*t.get("polygon"), child(path, "polygon"));
+    check_polygon(r.polygon, child(path, "polygon"));
+    check_inside(c, r.polygon, child(path, "polygon"));
+    return;
+  }
+  if (!has_level && !has_x) throw CaseError(path, "needs either level and x, or polygon");
+  r.kind = FluidRegionSpec::Kind::Level;
+  r.level =
+      as_float(require(t, path, "level", "still-water level in m, with x"), child(path, "level"));
+  std::tie(r.x_min, r.x_max) =
+      as_interval(require(t, path, "x", "[min, max] in m, with level"), child(path, "x"));
+  if (!(c.y_min < r.level && r.level <= c.y_max)) {
+    throw CaseError(child(path, "level"), num(r.level) + " is outside the domain y-range (" +
+                                              num(c.y_min) + ", " + num(c.y_max) + "]");
+  }
+  if (!inside_x(c, r.x_min) || !inside_x(c, r.x_max)) {
+    throw CaseError(child(path, "x"), "[" + num(r.x_min) + ", " + num(r.x_max) +
+                                          "] is outside the domain x-range [" + num(c.x_min) +
+                                          ", " + num(c.x_max) + "]");
+  }
+}
+
+void parse_fluid(const toml::table& root, Case& c) {
+  const toml::table& t = section(root, "", "fluid", {"density", "viscosity", "gravity", "region"});
+  read(t, "fluid.density", c.rho0);
+  read(t, "fluid.viscosity", c.nu);
+  read(t, "fluid.gravity", c.gravity);
+  const auto regions = tables(t, "fluid", "region", {"level", "x", "polygon"});
+  for (std::size_t i = 0; i < regions.size(); ++i) {
+    FluidRegionSpec r;
+    parse_fluid_region(*regions[i], item("fluid.region", i), c, r);
+    c.fluid.push_back(r);
+  }
+}
+
+void parse_walls(const toml::table& root, Case& c) {
+  const auto walls = tables(root, "", "wall", {"name", "points", "layers", "motion"});
+  const Bounds& layer_bounds = parameter("numerics.boundary_layers").bounds;
+  for (std::size_t i = 0; i < walls.size(); ++i) {
+    const toml::table& t = *walls[i];
+    const std::string path = item("wall", i);
+    WallSpec w;
+    if (const toml::node* n = t.get("name")) w.name = as_text(*n, child(path, "name"));
+    w.points = as_points(require(t, path, "points", "a polyline [[x, y], ...] in m"),
+                         child(path, "points"));
+    check_point_count(w.points, 2, child(path, "points"));
+    check_no_zero_length(w.points, false, child(path, "points"));
+    check_no_crossing(w.points, false, child(path, "points"));
+    check_inside(c, w.points, child(path, "points"));
+    if (const toml::node* n = t.get("layers")) {
+      w.layers = as_int(*n, child(path, "layers"), Bounds::any());
+      if (w.layers != 0 && !layer_bounds.contains(w.layers)) {
+        throw CaseError(child(path, "layers"), "must be 0 (= numerics.boundary_layers) or in " +
+                                                   layer_bounds.str() + ", got " +
+                                                   std::to_string(w.layers));
+      }
+    }
+    if (const toml::node* n = t.get("motion"))
+      w.motion = as_enum<MotionType>(*n, child(path, "motion"));
+    c.walls.push_back(w);
+  }
+}
+
+void parse_wave(const toml::table& root, Case& c) {
+  if (root.get("wave") == nullptr) return;
+  const toml::table& t = section(
+      root, "", "wave", {"type", "height", "depth", "theory", "method", "crest_x", "start_x"});
+  WaveSpec& w = c.wave;
+  read(t, "wave.type", w.type);
+  read(t, "wave.height", w.height);
+  read(t, "wave.depth", w.depth);
+  read(t, "wave.theory", w.theory);
+  read(t, "wave.method", w.method);
+  read(t, "wave.crest_x", w.crest_x);
+  read(t, "wave.start_x", w.start_x);
+  if (w.depth > 0 && !(w.height / w.depth < kSolitaryHeightLimit)) {
+    throw CaseError("wave.height", "H/d = " + num(w.height / w.depth) + " (H = " + num(w.height) +
+                                       ", d = " + num(w.depth) +
+                                       ") must be below the limiting solitary-wave height " +
+                                       num(kSolitaryHeightLimit));
+  }
+  if (w.method == WaveSpec::Method::InitialCondition) {
+    if (t.get("crest_x") == nullptr) {
+      throw CaseError("wave.crest_x", "required key missing (float, m) with method = \"" +
+                                          enum_name(w.method) + "\"");
+    }
+    check_inside_x(c, w.crest_x, "wave.crest_x");
+  }
+}
+
+void parse_measure(const toml::table& root, Case& c) {
+  const toml::table& t = section(root, "", "measure", {"gauges", "runup", "overtopping"});
+  if (const toml::node* n = t.get("gauges")) {
+    c.gauges = as_floats(*n, "measure.gauges");
+    for (std::size_t i = 0; i < c.gauges.size(); ++i) {
+      check_inside_x(c, c.gauges[i], item("measure.gauges", i));
+    }
+  }
+  if (t.get("runup") != nullptr) {
+    const toml::table& r = section(t, "measure", "runup", {"slope", "film_thickness"});
+    const std::string path = "measure.runup.slope";
+    const toml::node& slope = require(r, "measure.runup", "slope", "[[x0, y0], [x1, y1]] in m");
+    if (!slope.is_array() || slope.as_array()->size() != 2) {
+      wrong_type(slope, path, "two points [[x0, y0], [x1, y1]]");
+    }
+    const std::vector<Vec2> points = as_points(slope, path);
+    if (points[0] == points[1]) throw CaseError(path, "the two points must be distinct");
+    check_inside(c, points, path);
+    c.runup.enabled = true;
+    c.runup.slope_start = points[0];
+    c.runup.slope_end = points[1];
+    if (const toml::node* n = r.get("film_thickness")) {
+      c.runup.film_thickness = as_float(*n, "measure.runup.film_thickness");
+      check_bounds(c.runup.film_thickness, Bounds::at_least(0), "measure.runup.film_thickness");
+    }
+  }
+  if (t.get("overtopping") != nullptr) {
+    const toml::table& o = section(t, "measure", "overtopping", {"x"});
+    c.overtopping.enabled = true;
+    c.overtopping.x = as_float(require(o, "measure.overtopping", "x", "control section x in m"),
+                               "measure.overtopping.x");
+    check_inside_x(c, c.overtopping.x, "measure.overtopping.x");
+  }
+}
+
+void parse_numerics(const toml::table& root, Case& c) {
+  const toml::table& t =
+      section(root, "", "numerics",
+              {"kernel", "coefh", "coefsound", "c0", "gamma", "density_diffusion", "viscosity",
+               "boundary", "boundary_layers", "integrator", "verlet_steps", "cfl", "dt_fixed",
+               "dt_min", "neighbour_search"});
+  Numerics& n = c.numerics;
+  read(t, "numerics.kernel", n.kernel);
+  read(t, "numerics.coefh", n.coefh);
+  read(t, "numerics.coefsound", n.coefsound);
+  read(t, "numerics.c0", n.c0);
+  read(t, "numerics.gamma", n.gamma);
+  const toml::table& dd = section(t, "numerics", "density_diffusion", {"scheme", "delta"});
+  read(dd, "numerics.density_diffusion.scheme", n.density_diffusion);
+  read(dd, "numerics.density_diffusion.delta", n.delta);
+  const toml::table& visc = section(t, "numerics", "viscosity", {"scheme", "alpha"});
+  read(visc, "numerics.viscosity.scheme", n.viscosity);
+  read(visc, "numerics.viscosity.alpha", n.alpha);
+  read(t, "numerics.boundary", n.boundary);
+  read(t, "numerics.boundary_layers", n.boundary_layers);
+  read(t, "numerics.integrator", n.integrator);
+  read(t, "numerics.verlet_steps", n.verlet_steps);
+  read(t, "numerics.cfl", n.cfl);
+  read(t, "numerics.dt_fixed", n.dt_fixed);
+  read(t, "numerics.dt_min", n.dt_min);
+  read(t, "numerics.neighbour_search", n.neighbour_search);
+}
+
+void parse_run(const toml::table& root, Case& c) {
+  const toml::table& t =
+      section(root, "", "run", {"end_time", "output_interval", "series_interval", "threads"});
+  RunSpec& r = c.run;
+  read(t, "run.end_time", r.end_time);
+  read(t, "run.output_interval", r.output_interval);
+  read(t, "run.series_interval", r.series_interval);
+  read(t, "run.threads", r.threads);
+  if (r.output_interval > r.end_time) {
+    throw CaseError("run.output_interval", "must be <= run.end_time (" + num(r.end_time) +
+                                               "), got " + num(r.output_interval));
+  }
+}
+
+/// A piston wave needs exactly one piston wall, and a piston wall needs a piston wave.
+void check_wavemaker(const Case& c) {
+  const bool piston_wave =
+      c.wave.type != WaveSpec::Type::None && c.wave.method == WaveSpec::Method::Piston;
+  std::size_t pistons = 0;
+  for (std::size_t i = 0; i < c.walls.size(); ++i) {
+    if (c.walls[i].motion != MotionType::PistonSolitary) continue;
+    ++pistons;
+    if (!piston_wave) {
+      throw CaseError(item("wall", i) + ".motion",
+                      "\"piston-solitary\" needs a [wave] with method = \"piston\"");
+    }
+  }
+  if (piston_wave && pistons != 1) {
+    throw CaseError("wave.method",
+                    "\"piston\" needs exactly one [[wall]] with motion = "
+                    "\"piston-solitary\", found " +
+                        std::to_string(pistons));
+  }
+}
+
+}  // namespace
+
+Case parse_case_table(const toml::table& t, const std::string& source_text) {
+  check_keys(
+      t, "",
+      {"case", "fluid", "resolution", "domain", "wall", "wave", "measure", "numerics", "run"});
+  Case c;
+  c.source_text = source_text;
+  parse_case_name(t, c);
+  parse_resolution(t, c);
+  parse_domain(t, c);  // after dp: checks dp against the domain
+  parse_fluid(t, c);   // the rest after the domain: checked against it
+  parse_walls(t, c);
+  parse_wave(t, c);
+  parse_measure(t, c);
+  parse_numerics(t, c);
+  parse_run(t, c);
+  check_wavemaker(c);
+  return c;
+}
+
+Case parse_case_text(const std::string& toml_text, const std::string& origin) {
+  toml::table t;
+  try {
+    t = toml::parse(toml_text, origin);
+  } catch (const toml::parse_error& e) {
+    const toml::source_position& at = e.source().begin;
+    throw CaseError("<toml>", "line " + std::to_string(at.line) + " col " +
+                                  std::to_string(at.column) + ": " + std::string(e.description()) +
+                                  " (" + origin + ")");
+  }
+  return parse_case_table(t, toml_text);
+}
+
+Case parse_case_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CaseError("<file>", "cannot open '" + path + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw CaseError("<file>", "cannot read '" + path + "'");
+  return parse_case_text(text.str(), path);
+}
+
+}  // namespace overtop
