@@ -1,7 +1,9 @@
 # Engine library: no Python in it.
 file(GLOB_RECURSE OVERTOP_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/overtop/*.cpp)
 add_library(overtop_engine STATIC ${OVERTOP_ENGINE_SOURCES})
-target_include_directories(overtop_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
+# Engine headers are included by room: "kernels/kernels.hpp", "case/case.hpp", ...
+target_include_directories(overtop_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/overtop ${CMAKE_CURRENT_SOURCE_DIR}
+                                                 ${HDF5_INCLUDE_DIRS})
 target_link_libraries(overtop_engine PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX
                                             ${HDF5_C_LIBRARIES})
 target_compile_definitions(overtop_engine PUBLIC OVERTOP_VERSION="${PROJECT_VERSION}" ${HDF5_DEFINITIONS})

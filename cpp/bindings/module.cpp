@@ -1,0 +1,11 @@
+// The pybind11 module overtop._core: a thin layer over the engine (no physics here).
+#include <pybind11/pybind11.h>
+
+#include "bindings/bindings.hpp"
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "overtop engine: 2D weakly compressible SPH (C++17)";
+  m.attr("__version__") = OVERTOP_VERSION;
+  overtop::bindings::add_case_bindings(m);
+  overtop::bindings::add_simulation_bindings(m);
+}

@@ -1,0 +1,499 @@
+#include "driver/simulation.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "geometry/geometry.hpp"
+#include "kernels/kernels.hpp"
+#include "measures/measures.hpp"
+#include "output/hdf5_writer.hpp"
+#include "physics/eos_tait.hpp"
+
+namespace overtop {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kLimitingSolitary = 0.78;  // H/d above which no solitary wave exists
+constexpr std::int8_t kFluid = static_cast<std::int8_t>(Kind::Fluid);
+constexpr std::int8_t kMoving = static_cast<std::int8_t>(Kind::Moving);
+// Fluid densities outside these bounds (x rho0) mean the run has become unphysical.
+constexpr float kRhoLow = 0.7f, kRhoHigh = 1.3f;
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+SimulationError::SimulationError(const std::string& cause, double time, long long step,
+                                 std::vector<std::int32_t> ids,
+                                 std::vector<std::pair<double, double>> where)
+    : std::runtime_error([&] {
+        std::ostringstream s;
+        s << "simulation failed at t = " << time << " s (step " << step << "): " << cause;
+        for (std::size_t k = 0; k < ids.size() && k < 5; ++k)
+          s << (k ? ", " : "; particles ") << "id " << ids[k] << " at (" << where[k].first << ", "
+            << where[k].second << ")";
+        if (ids.size() > 5) s << " and " << ids.size() - 5 << " more";
+        return s.str();
+      }()),
+      cause_(cause),
+      time_(time),
+      step_(step),
+      ids_(std::move(ids)),
+      where_(std::move(where)) {}
+
+Simulation::Simulation(Case c) : case_(std::move(c)) {
+  if (case_.run.threads > 0) omp_set_num_threads(case_.run.threads);
+  build_scene();
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::build_scene() {
+  const Case& c = case_;
+  const Numerics& nm = c.numerics;
+  const double dp = c.dp;
+  res_.h = nm.coefh * std::sqrt(2.0) * dp;
+  res_.support = kernels::support_factor(nm.kernel) * res_.h;
+  res_.mass = c.rho0 * dp * dp;
+  res_.particle_volume = dp * dp;
+  res_.swl = kNaN;
+  for (const auto& r : c.fluid)
+    if (r.kind == FluidRegionSpec::Kind::Level) {
+      res_.swl = r.level;
+      break;
+    }
+
+  // The incoming wave.
+  std::function<double(double)> surface_offset = [](double) { return 0.0; };
+  std::unique_ptr<waves::SolitaryWave> initial_wave;
+  const WaveSpec& w = c.wave;
+  if (w.type == WaveSpec::Type::Solitary) {
+    if (std::isnan(res_.swl))
+      throw CaseError("wave", "a solitary wave needs a fluid region given by a still-water level");
+    const double x_ref = w.method == WaveSpec::Method::InitialCondition ? w.crest_x : w.start_x;
+    double d = w.depth;
+    if (!(d > 0.0)) {
+      d = res_.swl - geometry::bed_elevation(c.walls, x_ref, res_.swl);
+      if (!std::isfinite(d) || d <= 0.0)
+        throw CaseError("wave.depth", "no bed found below the still-water level at x = " +
+                                          fmt(x_ref) + " m; give wave.depth");
+    }
+    res_.wave_depth = d;
+    if (w.height / d >= kLimitingSolitary)
+      throw CaseError("wave.height", "H/d = " + fmt(w.height / d) +
+                                         " is at or above the limiting solitary-wave height " +
+                                         fmt(kLimitingSolitary));
+    if (w.method == WaveSpec::Method::InitialCondition) {
+      initial_wave = std::make_unique<waves::SolitaryWave>(w.height, d, c.gravity, w.theory);
+      const double half = initial_wave->half_length(0.05);
+      for (const auto& r : c.fluid)
+        if (r.kind == FluidRegionSpec::Kind::Level && w.crest_x - half < r.x_min)
+          throw CaseError("wave.crest_x",
+                          "the wave (5 % half-length " + fmt(half) +
+                              " m) does not fit: the fluid starts at x = " + fmt(r.x_min) +
+                              " m, so crest_x must be at least " + fmt(r.x_min + half));
+      const waves::SolitaryWave* wave = initial_wave.get();
+      const double xc = w.crest_x;
+      surface_offset = [wave, xc](double x) { return wave->eta(x - xc); };
+    } else {
+      paddle_wave_ = std::make_unique<waves::SolitaryWave>(w.height, d, c.gravity, w.theory);
+    }
+  }
+
+  // Fluid on the lattice, and the reference height for the sound speed.
+  const auto fluid = geometry::fill_fluid(c, dp, surface_offset);
+  if (fluid.pos.empty())
+    throw CaseError("fluid.region", "no fluid particle fits inside the regions and walls");
+  double y_low = std::numeric_limits<double>::infinity(), y_top = -y_low;
+  for (std::size_t k = 0; k < fluid.pos.size(); ++k) {
+    y_low = std::min(y_low, fluid.pos[k].y());
+    y_top = std::max(y_top, fluid.surface[k]);
+  }
+  res_.H_ref = y_top - (y_low - 0.5 * dp);
+  res_.c0 = nm.c0 > 0.0 ? nm.c0 : nm.coefsound * std::sqrt(c.gravity * res_.H_ref);
+  const TaitEOS eos{c.rho0, res_.c0, nm.gamma};
+  res_.B = eos.B();
+
+  // Fluid particles: hydrostatic density; the wave's velocity field where one is initialised.
+  std::int32_t next_id = 0;
+  for (std::size_t k = 0; k < fluid.pos.size(); ++k) {
+    const Vec2& p = fluid.pos[k];
+    const double pressure = c.rho0 * c.gravity * (fluid.surface[k] - p.y());
+    float u = 0.0f, v = 0.0f;
+    if (initial_wave) {
+      const double xi = p.x() - w.crest_x, z = p.y() - (res_.swl - res_.wave_depth);
+      u = static_cast<float>(initial_wave->u(xi));
+      v = static_cast<float>(-z * initial_wave->dudx(xi));
+    }
+    P_.push_back(p.x(), p.y(), u, v, static_cast<float>(eos.density(pressure)), Kind::Fluid,
+                 next_id++);
+  }
+
+  // Wall particles along the true geometry.
+  const auto walls = geometry::lay_walls(
+      c.walls, dp, nm.boundary == BoundaryType::MonaghanKos ? 1 : nm.boundary_layers);
+  rest_x_.assign(fluid.pos.size() + walls.pos.size(), 0.0);
+  for (std::size_t k = 0; k < walls.pos.size(); ++k) {
+    const bool moving = c.walls[walls.wall[k]].motion != MotionType::None;
+    rest_x_[next_id] = walls.pos[k].x();
+    P_.push_back(walls.pos[k].x(), walls.pos[k].y(), 0.0f, 0.0f, static_cast<float>(c.rho0),
+                 moving ? Kind::Moving : Kind::Boundary, next_id++,
+                 static_cast<float>(walls.normal[k].x()), static_cast<float>(walls.normal[k].y()));
+  }
+  if (paddle_wave_) {
+    double x_front = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < P_.size(); ++i)
+      if (P_.kind[i] == kMoving) x_front = std::max(x_front, P_.x[i]);
+    if (x_front + paddle_wave_->stroke() > c.x_max)
+      throw CaseError("wave.height", "the paddle stroke " + fmt(paddle_wave_->stroke()) +
+                                         " m does not fit in the domain in front of the paddle");
+  }
+
+  // Neighbour grid over the domain with a margin; brute force is one cell holding everything.
+  const double margin = 2.0 * res_.support;
+  const double cell = nm.neighbour_search == NeighbourSearchType::BruteForce
+                          ? 2.0 * std::max(c.x_max - c.x_min, c.y_max - c.y_min) + 4.0 * margin
+                          : res_.support;
+  cells_ = std::make_unique<CellList>(c.x_min - margin, c.x_max + margin, c.y_min - margin,
+                                      c.y_max + margin, cell);
+
+  // Wall particles start with the hydrostatic pressure of the water next to them.
+  sort_and_bin();
+  const float support2 = static_cast<float>(res_.support * res_.support);
+  for (std::size_t i = 0; i < P_.size(); ++i) {
+    if (P_.is_fluid(i)) continue;
+    double pmax = 0.0;
+    cells_->for_each_range(P_.x[i], P_.y[i], [&](std::size_t b, std::size_t e) {
+      for (std::size_t j = b; j < e; ++j) {
+        const double dx = P_.x[i] - P_.x[j], dy = P_.y[i] - P_.y[j];
+        if (!P_.is_fluid(j) || dx * dx + dy * dy >= support2) continue;
+        const double pj = eos.pressure(P_.rho[j]) + c.rho0 * c.gravity * (P_.y[j] - P_.y[i]);
+        pmax = std::max(pmax, pj);
+      }
+    });
+    P_.rho[i] = P_.rho0[i] = static_cast<float>(eos.density(pmax));
+  }
+
+  res_.dt_initial = nm.dt_fixed > 0.0 ? nm.dt_fixed : nm.cfl * res_.h / res_.c0;
+  res_.dt_min = nm.dt_min > 0.0 ? nm.dt_min : 1e-3 * res_.dt_initial;
+  res_.series_interval =
+      c.run.series_interval > 0.0 ? c.run.series_interval : c.run.output_interval / 20.0;
+  res_.film = c.runup.film_thickness > 0.0 ? c.runup.film_thickness : dp;
+
+  terms::Constants k{};
+  k.m = static_cast<float>(res_.mass);
+  k.h = static_cast<float>(res_.h);
+  k.c0 = static_cast<float>(res_.c0);
+  k.eta2 = static_cast<float>(0.01 * res_.h * res_.h);
+  k.alpha = static_cast<float>(nm.alpha);
+  k.nu = static_cast<float>(c.nu);
+  k.dd = static_cast<float>(nm.delta * res_.h * res_.c0);
+  k.rho_hyd = static_cast<float>(c.rho0 * c.gravity / (res_.c0 * res_.c0));
+  k.mk_A = static_cast<float>(0.01 * res_.c0 * res_.c0 / res_.h);
+  k.mk_2h = static_cast<float>(2.0 * res_.h);
+  k.mk_db = static_cast<float>(dp);
+  k.gravity = static_cast<float>(c.gravity);
+  interaction_ = std::make_unique<Interaction>(nm, res_.h, k);
+  integrator_ = make_integrator(nm, c.rho0);
+  define_series();
+  move_walls(P_, 0.0);
+}
+
+std::string Simulation::physics_description() const {
+  std::string d = interaction_->description();
+  d += "; equation of state Tait (Monaghan 1994), gamma " + fmt(case_.numerics.gamma);
+  d += "; integrator " + std::string(integrator_->name());
+  d += case_.numerics.dt_fixed > 0.0 ? "; fixed dt" : "; variable dt (Monaghan & Kos 1999)";
+  return d;
+}
+
+void Simulation::sort_and_bin() {
+  P_.permute(cells_->sort_order(P_.x, P_.y));
+  cells_->build_sorted(P_.x, P_.y);
+}
+
+void Simulation::equation_of_state() {
+  const TaitEOS eos{case_.rho0, res_.c0, case_.numerics.gamma};
+  float rho_max = 0.0f;
+  const std::size_t n = P_.size();
+#pragma omp parallel for schedule(static) reduction(max : rho_max)
+  for (std::size_t i = 0; i < n; ++i) {
+    P_.p[i] = eos.pressure(P_.rho[i]);
+    rho_max = std::max(rho_max, P_.rho[i]);
+  }
+  c_max_ = eos.sound_speed(rho_max);
+}
+
+InteractionStats Simulation::evaluate() {
+  equation_of_state();
+  return interaction_->compute(P_, *cells_);
+}
+
+void Simulation::move_walls(Particles& P, double t) const {
+  if (!paddle_wave_) return;
+  const double X = paddle_wave_->piston_x(t);
+  const auto U = static_cast<float>(paddle_wave_->piston_u(t));
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.kind[i] == kMoving) {
+      P.x[i] = rest_x_[P.id[i]] + X;
+      P.u[i] = U;
+    }
+}
+
+void Simulation::step() {
+  sort_and_bin();
+  last_stats_ = evaluate();
+  const Numerics& nm = case_.numerics;
+  dt_ = nm.dt_fixed > 0.0 ? nm.dt_fixed
+                          : time_step(last_stats_, res_.h, c_max_, nm.cfl,
+                                      nm.viscosity == ViscosityType::Laminar ? case_.nu : 0.0);
+  if (!(dt_ >= res_.dt_min))
+    throw SimulationError("time step " + fmt(dt_) + " s fell below its guard " + fmt(res_.dt_min) +
+                              " s (numerics.dt_min)",
+                          t_, step_, {}, {});
+  integrator_->advance(
+      P_, t_, dt_, [this] { return evaluate(); },
+      [this](Particles& P, double t) { move_walls(P, t); });
+  t_ += dt_;
+  ++step_;
+  if (case_.overtopping.enabled)
+    overtopped_ += measures::crossing_volume(P_, case_.overtopping.x, res_.particle_volume);
+  retire_and_check();
+}
+
+void Simulation::retire_and_check() {
+  const Case& c = case_;
+  std::vector<std::int32_t> bad_ids;
+  std::vector<std::pair<double, double>> bad_at;
+  std::string cause;
+  std::vector<char> keep(P_.size(), 1);
+  bool any_retired = false;
+  const float lo = kRhoLow * static_cast<float>(c.rho0), hi = kRhoHigh * static_cast<float>(c.rho0);
+  for (std::size_t i = 0; i < P_.size(); ++i) {
+    if (P_.kind[i] != kFluid) continue;
+    const bool finite = std::isfinite(P_.x[i]) && std::isfinite(P_.y[i]) &&
+                        std::isfinite(P_.u[i]) && std::isfinite(P_.v[i]) &&
+                        std::isfinite(P_.rho[i]);
+    if (!finite || P_.rho[i] < lo || P_.rho[i] > hi) {
+      if (cause.empty())
+        cause = !finite ? "non-finite position, velocity or density"
+                        : "fluid density out of bounds [" + fmt(lo) + ", " + fmt(hi) + "] kg/m3";
+      bad_ids.push_back(P_.id[i]);
+      bad_at.emplace_back(P_.x[i], P_.y[i]);
+      continue;
+    }
+    if (P_.x[i] < c.x_min || P_.x[i] > c.x_max || P_.y[i] < c.y_min || P_.y[i] > c.y_max) {
+      keep[i] = 0;
+      any_retired = true;
+      retired_id_.push_back(P_.id[i]);
+      retired_time_.push_back(t_);
+      retired_x_.push_back(P_.x[i]);
+      retired_y_.push_back(P_.y[i]);
+      retired_u_.push_back(P_.u[i]);
+      retired_v_.push_back(P_.v[i]);
+    }
+  }
+  if (!bad_ids.empty()) throw SimulationError(cause, t_, step_, bad_ids, bad_at);
+  if (any_retired) P_.compact(keep);
+}
+
+void Simulation::define_series() {
+  auto col = [&](const std::string& name, const std::string& unit, const std::string& desc,
+                 int width = 1) {
+    series_.names.push_back(name);
+    series_.units.push_back(unit);
+    series_.descriptions.push_back(desc);
+    series_.widths.push_back(width);
+  };
+  col("time", "s", "simulated time");
+  col("dt", "s", "time step");
+  col("kinetic_energy", "J/m", "sum of m |v|^2 / 2 over fluid particles");
+  col("potential_energy", "J/m", "sum of m g y over fluid particles");
+  col("fluid_mass", "kg/m", "mass of the fluid particles still in the domain");
+  col("n_fluid", "1", "fluid particles in the domain");
+  col("n_retired", "1", "fluid particles that left the domain (retired, listed in /retired)");
+  if (!case_.gauges.empty())
+    col("gauge_eta", "m", "free-surface elevation above still water at measure.gauges (NaN: dry)",
+        static_cast<int>(case_.gauges.size()));
+  if (case_.runup.enabled) {
+    col("runup", "m",
+        "run-up: film-tip elevation above still water (film >= measure.runup.film_thickness)");
+    col("runup_highest_particle", "m",
+        "elevation of the highest fluid particle over the slope above still water");
+    col("runup_film_half", "m", "run-up with half the film thickness");
+    col("runup_film_double", "m", "run-up with twice the film thickness");
+  }
+  if (case_.overtopping.enabled) {
+    col("overtopping_volume", "m3/m",
+        "net volume per metre of crest that crossed measure.overtopping.x");
+    col("overtopping_discharge", "m3/s/m", "overtopping discharge since the previous sample");
+  }
+  if (paddle_wave_) col("paddle_x", "m", "piston displacement from rest");
+}
+
+void Simulation::record_series() {
+  std::vector<double> row;
+  double ek = 0, ep = 0, mass = 0;
+  std::size_t nf = 0;
+  for (std::size_t i = 0; i < P_.size(); ++i) {
+    if (!P_.is_fluid(i)) continue;
+    ek += 0.5 * res_.mass * (P_.u[i] * P_.u[i] + P_.v[i] * P_.v[i]);
+    ep += res_.mass * case_.gravity * P_.y[i];
+    mass += res_.mass;
+    ++nf;
+  }
+  row = {t_, dt_, ek, ep, mass, static_cast<double>(nf), static_cast<double>(retired_id_.size())};
+  for (double xg : case_.gauges)
+    row.push_back(measures::surface_at(P_, case_.numerics.kernel, res_.h, res_.mass, xg, case_.dp) -
+                  (std::isnan(res_.swl) ? 0.0 : res_.swl));
+  if (case_.runup.enabled) {
+    const auto r = measures::runup(P_, case_.runup, res_.swl, case_.dp, res_.film);
+    row.push_back(r.film_tip);
+    row.push_back(r.highest_particle);
+    row.push_back(measures::runup(P_, case_.runup, res_.swl, case_.dp, 0.5 * res_.film).film_tip);
+    row.push_back(measures::runup(P_, case_.runup, res_.swl, case_.dp, 2.0 * res_.film).film_tip);
+  }
+  if (case_.overtopping.enabled) {
+    row.push_back(overtopped_);
+    const double span = t_ - t_last_sample_;
+    row.push_back(span > 0.0 ? (overtopped_ - overtopped_at_last_sample_) / span : 0.0);
+    overtopped_at_last_sample_ = overtopped_;
+  }
+  if (paddle_wave_) row.push_back(paddle_wave_->piston_x(t_));
+  t_last_sample_ = t_;
+  series_.rows.push_back(std::move(row));
+}
+
+namespace {
+
+void write_snapshot(Hdf5Writer& out, const Particles& P, double t) {
+  SnapshotView s{};
+  s.time = t;
+  s.n = P.size();
+  s.x = P.x.data(), s.y = P.y.data(), s.u = P.u.data(), s.v = P.v.data();
+  s.rho = P.rho.data(), s.p = P.p.data(), s.type = P.kind.data(), s.id = P.id.data();
+  out.write_snapshot(s);
+}
+
+}  // namespace
+
+RunResult Simulation::run(const RunOptions& options) {
+  using clock = std::chrono::steady_clock;
+  const auto wall0 = clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - wall0).count(); };
+  RunResult result;
+  std::unique_ptr<Hdf5Writer> out;
+  if (!options.output.empty()) {
+    out = std::make_unique<Hdf5Writer>(options.output, options.overwrite);
+    out->set_attribute("case_name", case_.name);
+    out->set_attribute("case_text", case_.source_text);
+    out->set_attribute("code_version", std::string("overtop ") + OVERTOP_VERSION);
+    out->set_attribute("physics", physics_description());
+    out->set_attribute("dp", case_.dp, "m");
+    out->set_attribute("h", res_.h, "m");
+    out->set_attribute("kernel_support", res_.support, "m");
+    out->set_attribute("c0", res_.c0, "m/s");
+    out->set_attribute("B", res_.B, "Pa");
+    out->set_attribute("H_ref", res_.H_ref, "m");
+    out->set_attribute("particle_mass", res_.mass, "kg/m");
+    out->set_attribute("still_water_level", res_.swl, "m");
+    out->set_attribute("wave_depth", res_.wave_depth, "m");
+    out->set_attribute("dt_initial", res_.dt_initial, "s");
+    out->set_attribute("dt_min", res_.dt_min, "s");
+    out->set_attribute("series_interval", res_.series_interval, "s");
+    out->set_attribute("runup_film_thickness", res_.film, "m");
+    out->set_attribute("threads", static_cast<long long>(omp_get_max_threads()));
+    out->set_attribute("n_particles", static_cast<long long>(P_.size()));
+    std::vector<SeriesColumn> cols;
+    for (std::size_t k = 0; k < series_.names.size(); ++k)
+      cols.push_back(
+          {series_.names[k], series_.units[k], series_.descriptions[k], series_.widths[k]});
+    out->define_series(cols);
+    if (!case_.gauges.empty()) out->write_array("/series_info/gauge_x", case_.gauges, "m");
+  }
+  auto sample = [&] {
+    record_series();
+    if (out) out->append_series(series_.rows.back());
+  };
+  auto finish = [&](bool complete, const std::string& status) {
+    result.complete = complete;
+    result.status = status;
+    result.steps = step_;
+    result.time = t_;
+    result.wall_seconds = elapsed();
+    result.n_particles = P_.size();
+    if (!out) return;
+    out->set_attribute("wall_time", result.wall_seconds, "s");
+    out->set_attribute("steps", static_cast<long long>(step_));
+    out->set_attribute("overtopped_volume", overtopped_, "m3/m");
+    std::vector<double> ids(retired_id_.begin(), retired_id_.end());
+    out->write_array("/retired/id", ids, "1");
+    out->write_array("/retired/time", retired_time_, "s");
+    out->write_array("/retired/x", retired_x_, "m");
+    out->write_array("/retired/y", retired_y_, "m");
+    out->write_array("/retired/u", retired_u_, "m/s");
+    out->write_array("/retired/v", retired_v_, "m/s");
+    out->finish(complete, status);
+    result.output = out->path();
+  };
+
+  equation_of_state();
+  sample();
+  next_series_ = res_.series_interval;
+  double next_output = case_.run.output_interval;
+  if (out) write_snapshot(*out, P_, t_);
+  double last_report = 0.0;
+  const long long step0 = step_;
+  const double end = case_.run.end_time;
+  try {
+    while (t_ < end - 1e-12) {
+      if (options.stop && options.stop->load()) {
+        sample();
+        if (out) write_snapshot(*out, P_, t_);
+        finish(false, "interrupted at t = " + fmt(t_) + " s");
+        return result;
+      }
+      step();
+      if (t_ >= next_series_ - 1e-12) {
+        sample();
+        next_series_ += res_.series_interval;
+      }
+      if (t_ >= next_output - 1e-12) {
+        if (out) write_snapshot(*out, P_, t_);
+        next_output += case_.run.output_interval;
+      }
+      if (options.progress && elapsed() - last_report >= 1.0) {
+        last_report = elapsed();
+        const double rate = static_cast<double>(step_ - step0) / std::max(last_report, 1e-9);
+        const double eta = (end - t_) / std::max(dt_, 1e-30) / std::max(rate, 1e-9);
+        std::size_t nf = 0;
+        for (auto k : P_.kind) nf += k == kFluid;
+        options.progress(Progress{t_, end, step_, rate, eta, nf});
+      }
+    }
+  } catch (const SimulationError& e) {
+    if (out) {
+      equation_of_state();
+      write_snapshot(*out, P_, t_);
+    }
+    finish(false, std::string("failed: ") + e.what());
+    throw;
+  }
+  if (series_.rows.back()[0] < t_) sample();
+  if (out && next_output - case_.run.output_interval < t_ - 1e-12) write_snapshot(*out, P_, t_);
+  finish(true, "complete");
+  return result;
+}
+
+}  // namespace overtop

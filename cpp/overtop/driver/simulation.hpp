@@ -1,0 +1,139 @@
+// The simulation driver: builds the scene from a Case, runs the time loop, measures, writes.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "case/case.hpp"
+#include "integrators/integrators.hpp"
+#include "neighbours/cell_list.hpp"
+#include "particles/particles.hpp"
+#include "physics/interactions.hpp"
+#include "waves/solitary.hpp"
+
+namespace overtop {
+
+/// Every quantity derived from the case, computed once here and echoed in the output.
+struct Resolved {
+  double h = 0;                // smoothing length, m
+  double support = 0;          // kernel support radius, m
+  double H_ref = 0;            // reference fluid height for c0, m
+  double c0 = 0;               // reference sound speed, m/s
+  double B = 0;                // Tait stiffness, Pa
+  double mass = 0;             // particle mass, kg/m
+  double particle_volume = 0;  // dp^2, m^3/m
+  double swl = 0;              // still-water level (y of the first level region; NaN if none), m
+  double wave_depth = 0;       // d of the wave, m
+  double dt_initial = 0;       // s
+  double dt_min = 0;           // s, guard
+  double series_interval = 0;  // s
+  double film = 0;             // run-up film thickness, m
+};
+
+/// The run stopped because the state became unphysical.
+class SimulationError : public std::runtime_error {
+ public:
+  SimulationError(const std::string& cause, double time, long long step,
+                  std::vector<std::int32_t> ids, std::vector<std::pair<double, double>> where);
+  const std::string& cause() const { return cause_; }
+  double time() const { return time_; }
+  long long step() const { return step_; }
+  const std::vector<std::int32_t>& ids() const { return ids_; }
+  const std::vector<std::pair<double, double>>& positions() const { return where_; }
+
+ private:
+  std::string cause_;
+  double time_;
+  long long step_;
+  std::vector<std::int32_t> ids_;
+  std::vector<std::pair<double, double>> where_;
+};
+
+struct Progress {
+  double time, end_time;  // s
+  long long step;
+  double steps_per_second;
+  double eta_seconds;  // wall-clock estimate to the end
+  std::size_t n_fluid;
+};
+
+struct RunOptions {
+  std::string output;  // .h5 path; empty: no file
+  bool overwrite = false;
+  std::function<void(const Progress&)> progress;  // called about once per wall second
+  const std::atomic<bool>* stop = nullptr;        // set to request a clean stop (signals)
+};
+
+struct RunResult {
+  bool complete = false;
+  std::string status;  // "complete", "interrupted ...", "failed: ..."
+  std::string output;  // final file path
+  long long steps = 0;
+  double time = 0;  // simulated time reached, s
+  double wall_seconds = 0;
+  std::size_t n_particles = 0;
+};
+
+/// Time series recorded in memory (and written to /series).
+struct Series {
+  std::vector<std::string> names, units, descriptions;
+  std::vector<int> widths;
+  std::vector<std::vector<double>> rows;
+};
+
+class Simulation {
+ public:
+  explicit Simulation(Case c);
+  ~Simulation();
+
+  /// Runs to case.run.end_time. Throws SimulationError (after writing a diagnostic snapshot and
+  /// closing the file with complete = 0) if the state becomes unphysical.
+  RunResult run(const RunOptions& options);
+  /// One time step (used by run, and by tests).
+  void step();
+
+  const Case& case_spec() const { return case_; }
+  const Resolved& resolved() const { return res_; }
+  const Particles& particles() const { return P_; }
+  const Series& series() const { return series_; }
+  double time() const { return t_; }
+  long long steps() const { return step_; }
+  std::size_t retired() const { return retired_id_.size(); }
+  double overtopped_volume() const { return overtopped_; }  // m^3/m
+  /// The physics in use, one line per choice.
+  std::string physics_description() const;
+
+ private:
+  void build_scene();
+  void sort_and_bin();
+  InteractionStats evaluate();
+  void equation_of_state();
+  void move_walls(Particles& P, double t) const;
+  void retire_and_check();
+  void record_series();
+  void define_series();
+
+  Case case_;
+  Resolved res_;
+  Particles P_;
+  std::unique_ptr<CellList> cells_;
+  std::unique_ptr<Interaction> interaction_;
+  std::unique_ptr<Integrator> integrator_;
+  std::unique_ptr<waves::SolitaryWave> paddle_wave_;
+  std::vector<double> rest_x_;  // by particle id: rest x of moving wall particles
+  InteractionStats last_stats_;
+  double t_ = 0, dt_ = 0, next_series_ = 0;
+  long long step_ = 0;
+  double overtopped_ = 0, overtopped_at_last_sample_ = 0, t_last_sample_ = 0;
+  float c_max_ = 0;
+  Series series_;
+  // Retired particles (left the domain): never silently dropped.
+  std::vector<std::int32_t> retired_id_;
+  std::vector<double> retired_time_, retired_x_, retired_y_, retired_u_, retired_v_;
+};
+
+}  // namespace overtop

@@ -1,0 +1,46 @@
+// Scene geometry: wall particles laid along the true polylines, and the fluid lattice.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "case/case.hpp"
+
+namespace overtop::geometry {
+
+double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b);
+/// > 0 if p is left of the directed line a -> b.
+double side(const Vec2& p, const Vec2& a, const Vec2& b);
+bool segments_intersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
+bool point_in_polygon(const Vec2& p, const std::vector<Vec2>& poly);
+
+struct WallPoints {
+  std::vector<Vec2> pos;
+  std::vector<Vec2> normal;  // unit normal into the fluid (left of the polyline)
+  std::vector<int> wall;     // index of the wall in Case::walls
+};
+
+/// Lays boundary particles for every wall: `layers` rows offset (k + 1/2) dp to the solid (right)
+/// side of each segment, spaced dp along it, arcs of points around the outer side of corners
+/// that turn left, and no two points closer than dp/2 where segments overlap at corners that turn
+/// right. The wall surface is the polyline itself, half a spacing from the first row.
+WallPoints lay_walls(const std::vector<WallSpec>& walls, double dp, int default_layers);
+
+/// Signed distance-like test used by the fill: true if p is on the fluid side of the walls and
+/// at least `clearance` from every wall segment.
+bool in_fluid_side(const Vec2& p, const std::vector<WallSpec>& walls, double clearance);
+
+struct FluidPoints {
+  std::vector<Vec2> pos;
+  std::vector<double> surface;  // y of the free surface above each point (m), for hydrostatics
+};
+
+/// Fills the fluid regions on the lattice x = (i + 1/2) dp, y = (j + 1/2) dp. `surface_offset`
+/// raises the still-water level of Level regions locally (a wave initialised in the domain).
+FluidPoints fill_fluid(const Case& c, double dp,
+                       const std::function<double(double)>& surface_offset);
+
+/// Elevation (m) of the highest wall segment below y_top at abscissa x; NaN if none.
+double bed_elevation(const std::vector<WallSpec>& walls, double x, double y_top);
+
+}  // namespace overtop::geometry

@@ -1,0 +1,80 @@
+#include "neighbours/cell_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace overtop {
+
+CellList::CellList(double x_min, double x_max, double y_min, double y_max, double cell_size)
+    : x_min_(x_min), y_min_(y_min), size_(cell_size), inv_size_(1.0 / cell_size) {
+  if (!(cell_size > 0.0) || !(x_max > x_min) || !(y_max > y_min))
+    throw std::invalid_argument("CellList: empty grid or non-positive cell size");
+  nx_ = std::max(1, static_cast<int>(std::floor((x_max - x_min) * inv_size_)) + 1);
+  ny_ = std::max(1, static_cast<int>(std::floor((y_max - y_min) * inv_size_)) + 1);
+  start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
+}
+
+int CellList::cell_x(double px) const {
+  const int c = static_cast<int>(std::floor((px - x_min_) * inv_size_));
+  return std::clamp(c, 0, nx_ - 1);
+}
+
+int CellList::cell_y(double py) const {
+  const int c = static_cast<int>(std::floor((py - y_min_) * inv_size_));
+  return std::clamp(c, 0, ny_ - 1);
+}
+
+std::vector<std::size_t> CellList::sort_order(const std::vector<double>& x,
+                                              const std::vector<double>& y) {
+  const std::size_t n = x.size(), ncell = start_.size() - 1;
+  cell_of_.resize(n);
+  std::fill(start_.begin(), start_.end(), 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    cell_of_[i] = static_cast<std::uint32_t>(cell_y(y[i]) * nx_ + cell_x(x[i]));
+    ++start_[cell_of_[i] + 1];
+  }
+  for (std::size_t c = 0; c < ncell; ++c) start_[c + 1] += start_[c];
+  // Counting sort, stable: particles keep their relative order inside a cell.
+  std::vector<std::size_t> next(start_.begin(), start_.end() - 1), order(n);
+  for (std::size_t i = 0; i < n; ++i) order[next[cell_of_[i]]++] = i;
+  return order;
+}
+
+void CellList::build_sorted(const std::vector<double>& x, const std::vector<double>& y) {
+  std::fill(start_.begin(), start_.end(), 0);
+  for (std::size_t i = 0; i < x.size(); ++i) ++start_[cell_y(y[i]) * nx_ + cell_x(x[i]) + 1];
+  for (std::size_t c = 0; c + 1 < start_.size(); ++c) start_[c + 1] += start_[c];
+}
+
+std::vector<std::vector<std::size_t>> CellList::neighbour_lists(const std::vector<double>& x,
+                                                                const std::vector<double>& y,
+                                                                double radius) const {
+  std::vector<std::vector<std::size_t>> out(x.size());
+  const double r2 = radius * radius;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    for_each_range(x[i], y[i], [&](std::size_t b, std::size_t e) {
+      for (std::size_t j = b; j < e; ++j) {
+        const double dx = x[i] - x[j], dy = y[i] - y[j];
+        if (j != i && dx * dx + dy * dy < r2) out[i].push_back(j);
+      }
+    });
+    std::sort(out[i].begin(), out[i].end());
+  }
+  return out;
+}
+
+std::vector<std::vector<std::size_t>> brute_force_neighbours(const std::vector<double>& x,
+                                                             const std::vector<double>& y,
+                                                             double radius) {
+  std::vector<std::vector<std::size_t>> out(x.size());
+  const double r2 = radius * radius;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      const double dx = x[i] - x[j], dy = y[i] - y[j];
+      if (j != i && dx * dx + dy * dy < r2) out[i].push_back(j);
+    }
+  return out;
+}
+
+}  // namespace overtop

@@ -1,0 +1,104 @@
+"""The ``overtop`` command: run, validate, params, formulas, sweep, report."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    from . import simulate
+
+    run = simulate(
+        args.case,
+        output=args.output,
+        overwrite=args.overwrite,
+        threads=args.threads,
+        end_time=args.end_time,
+        progress=not args.quiet,
+    )
+    print(run.path)
+    summary = run.summary()
+    if not args.quiet:
+        for key, value in summary.items():
+            print(f"  {key}: {value}", file=sys.stderr)
+    return 0 if run.complete else 130
+
+
+def _cmd_validate(args: argparse.Namespace) -> int:
+    from . import describe
+
+    info = describe(args.case)
+    print(json.dumps(info, indent=2) if args.json else
+          "\n".join(f"{k}: {v}" for k, v in info.items()))
+    return 0
+
+
+def _cmd_params(args: argparse.Namespace) -> int:
+    from . import parameters
+
+    table = parameters()
+    if args.json:
+        print(json.dumps(table, indent=2))
+    else:
+        for p in table:
+            print(f"{p['key']:40s} {p['default']:>14s} {p['unit']:8s} {p['allowed']}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="overtop", description="SPH wave run-up and overtopping, and the design formulas."
+    )
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("run", help="run a case file (same engine as overtop-run)")
+    p.add_argument("case", help="TOML case file")
+    p.add_argument("-o", "--output", help="output .h5 (default runs/<case name>.h5)")
+    p.add_argument("--overwrite", action="store_true", help="replace an existing output file")
+    p.add_argument("-t", "--threads", type=int, help="OpenMP threads")
+    p.add_argument("--end-time", type=float, help="override run.end_time (s)")
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress output")
+    p.set_defaults(func=_cmd_run)
+
+    p = sub.add_parser("validate", help="check a case and print the resolved parameters")
+    p.add_argument("case")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=_cmd_validate)
+
+    p = sub.add_parser("params", help="list every case parameter with default and bounds")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=_cmd_params)
+
+    for module in ("formulas_cli", "sweep.cli", "report.cli"):
+        try:
+            mod = __import__(f"overtop.{module}", fromlist=["add_parser"])
+        except ImportError:
+            continue
+        mod.add_parser(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    from . import CaseError, OutputError, SimulationError
+
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args))
+    except CaseError as e:
+        print(f"overtop: error: invalid case: {e}", file=sys.stderr)
+    except SimulationError as e:
+        print(f"overtop: error: {e}", file=sys.stderr)
+    except (OutputError, FileNotFoundError, ValueError) as e:
+        print(f"overtop: error: {e}", file=sys.stderr)
+    except KeyboardInterrupt:
+        print("overtop: interrupted", file=sys.stderr)
+        return 130
+    return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
