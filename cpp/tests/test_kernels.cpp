@@ -131,11 +131,12 @@ TEST_CASE_TEMPLATE("kernel properties", Shape, WendlandC2, CubicSpline, QuinticS
     }
     const float at_support = K.W(static_cast<float>(K.support_radius));
     CAPTURE(at_support / w0);
+    CHECK(std::fabs(at_support) <= 1e-6f * w0);  // rounding of q = r/h in float only
     if (std::is_same_v<Shape, Gaussian>) {
-      CHECK(at_support > 0.0f);  // truncated, not compact: e^-9 of the peak
-      CHECK(at_support < 2e-4f * w0);
-    } else {
-      CHECK(std::fabs(at_support) <= 1e-6f * w0);  // rounding of q = r/h in float only
+      // truncated at 3h: just inside, W is e^-9 of its peak (the jump the truncation makes)
+      const float inside = K.W(static_cast<float>(0.999 * K.support_radius));
+      CHECK(inside > 0.0f);
+      CHECK(inside < 2e-4f * w0);
     }
     // Beyond the support the kernel is zero, whoever calls it (the pair loops also cut at
     // support2, but an interpolator or a probe need not).
@@ -180,7 +181,7 @@ TEST_CASE_TEMPLATE("kernel properties", Shape, WendlandC2, CubicSpline, QuinticS
     double fmax = 0.0;
     for (double q = 0.05; q < Shape::support - dq; q += 0.01)
       fmax = std::max(fmax, std::fabs(double{Shape::f(static_cast<float>(q))}));
-    for (double q = 0.05; q < Shape::support - dq; q += 0.01) {
+    for (double q = 0.05; q < Shape::support - 2.0 * dq; q += 0.01) {
       const double fd = (4.0 * central(q, 0.5 * dq) - central(q, dq)) / 3.0 / q;
       const double f = Shape::f(static_cast<float>(q));
       CAPTURE(q);

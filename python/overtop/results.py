@@ -118,7 +118,7 @@ class Run:
 
     @property
     def overtopping_volume(self) -> float:
-        """Net overtopped volume at the end of the run, L per metre of crest; NaN if not measured."""
+        """Net overtopped volume at the end of the run (L per metre of crest); NaN if unmeasured."""
         v = self.series.get("overtopping_volume")
         return float(v[-1] * 1000.0) if v is not None and len(v) else float("nan")
 

@@ -452,7 +452,12 @@ RunResult Simulation::run(const RunOptions& options) {
   sample();
   next_series_ = res_.series_interval;
   double next_output = case_.run.output_interval;
-  if (out) write_snapshot(*out, P_, t_);
+  double last_snapshot = -1.0;
+  auto snapshot = [&] {
+    if (out && last_snapshot < t_) write_snapshot(*out, P_, t_);
+    last_snapshot = t_;
+  };
+  snapshot();
   double last_report = 0.0;
   const long long step0 = step_;
   const double end = case_.run.end_time;
@@ -460,7 +465,7 @@ RunResult Simulation::run(const RunOptions& options) {
     while (t_ < end - 1e-12) {
       if (options.stop && options.stop->load()) {
         sample();
-        if (out) write_snapshot(*out, P_, t_);
+        snapshot();
         finish(false, "interrupted at t = " + fmt(t_) + " s");
         return result;
       }
@@ -470,7 +475,7 @@ RunResult Simulation::run(const RunOptions& options) {
         next_series_ += res_.series_interval;
       }
       if (t_ >= next_output - 1e-12) {
-        if (out) write_snapshot(*out, P_, t_);
+        snapshot();
         next_output += case_.run.output_interval;
       }
       if (options.progress && elapsed() - last_report >= 1.0) {
@@ -491,7 +496,7 @@ RunResult Simulation::run(const RunOptions& options) {
     throw;
   }
   if (series_.rows.back()[0] < t_) sample();
-  if (out && next_output - case_.run.output_interval < t_ - 1e-12) write_snapshot(*out, P_, t_);
+  snapshot();
   finish(true, "complete");
   return result;
 }

@@ -7,6 +7,7 @@
 // The 2D constants alpha_d were derived from the integral and are checked by the unit tests.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "case/case.hpp"
@@ -22,11 +23,11 @@ struct WendlandC2 {
   static constexpr double support = 2.0;
   static constexpr double alpha = 7.0 / (4.0 * kPi);
   static float w(float q) {
-    const float s = 1.0f - 0.5f * q;
+    const float s = std::max(0.0f, 1.0f - 0.5f * q);
     return s * s * s * s * (2.0f * q + 1.0f);
   }
   static float f(float q) {  // dw/dq = -5 q (1 - q/2)^3
-    const float s = 1.0f - 0.5f * q;
+    const float s = std::max(0.0f, 1.0f - 0.5f * q);
     return -5.0f * s * s * s;
   }
 };
@@ -39,12 +40,12 @@ struct CubicSpline {
   static constexpr double alpha = 10.0 / (7.0 * kPi);
   static float w(float q) {
     if (q < 1.0f) return 1.0f - 1.5f * q * q + 0.75f * q * q * q;
-    const float s = 2.0f - q;
+    const float s = std::max(0.0f, 2.0f - q);
     return 0.25f * s * s * s;
   }
   static float f(float q) {
     if (q < 1.0f) return -3.0f + 2.25f * q;
-    const float s = 2.0f - q;
+    const float s = std::max(0.0f, 2.0f - q);
     return -0.75f * s * s / q;
   }
 };
@@ -71,8 +72,8 @@ struct Gaussian {
   static constexpr const char* reference = "Monaghan (1992), Annu. Rev. Astron. Astrophys. 30";
   static constexpr double support = 3.0;
   static constexpr double alpha = 1.0 / (kPi * (1.0 - 1.2340980408667956e-4));
-  static float w(float q) { return std::exp(-q * q); }
-  static float f(float q) { return -2.0f * std::exp(-q * q); }
+  static float w(float q) { return q < 3.0f ? std::exp(-q * q) : 0.0f; }
+  static float f(float q) { return q < 3.0f ? -2.0f * std::exp(-q * q) : 0.0f; }
 };
 
 /// Quadratic kernel (Johnson, Stryk & Beissel 1996), w = 3/16 q^2 - 3/4 q + 3/4, support 2h,
@@ -82,8 +83,8 @@ struct Quadratic {
   static constexpr const char* reference = "Johnson, Stryk & Beissel (1996), CMAME 139, 347-373";
   static constexpr double support = 2.0;
   static constexpr double alpha = 2.0 / kPi;
-  static float w(float q) { return 0.1875f * q * q - 0.75f * q + 0.75f; }
-  static float f(float q) { return 0.375f - 0.75f / q; }
+  static float w(float q) { return q < 2.0f ? 0.1875f * q * q - 0.75f * q + 0.75f : 0.0f; }
+  static float f(float q) { return q < 2.0f ? 0.375f - 0.75f / q : 0.0f; }
 };
 
 /// Lucy (1977): w = (1 + 3R)(1 - R)^3 with R = q/2, support 2h, alpha_d = 5 / (4 pi h^2).
@@ -93,11 +94,11 @@ struct Lucy {
   static constexpr double support = 2.0;
   static constexpr double alpha = 5.0 / (4.0 * kPi);
   static float w(float q) {
-    const float R = 0.5f * q, s = 1.0f - R;
+    const float R = 0.5f * q, s = std::max(0.0f, 1.0f - R);
     return (1.0f + 3.0f * R) * s * s * s;
   }
   static float f(float q) {  // dw/dq = -3 q (1 - q/2)^2
-    const float s = 1.0f - 0.5f * q;
+    const float s = std::max(0.0f, 1.0f - 0.5f * q);
     return -3.0f * s * s;
   }
 };

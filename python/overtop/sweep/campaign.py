@@ -36,12 +36,11 @@ import json
 import math
 import re
 import string
+import tomllib
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
-
-import tomllib
 
 from overtop.sweep.expressions import Expression, ExpressionSyntaxError, ExpressionValueError
 

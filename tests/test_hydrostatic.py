@@ -1,0 +1,51 @@
+"""Hydrostatic tank: the exact solution p = rho0 g (H - y) (reference/waves.md §2.1)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import overtop
+import pytest
+
+RHO0, G = 1000.0, 9.81
+
+
+@pytest.fixture(scope="module")
+def tank_run(tmp_path_factory: pytest.TempPathFactory, ) -> overtop.Run:
+    case = Path(__file__).resolve().parent.parent / "cases/validation/hydrostatic_tank.toml"
+    out = tmp_path_factory.mktemp("tank") / "tank.h5"
+    return overtop.simulate(case, output=out, end_time=2.0)
+
+
+def test_pressure_is_hydrostatic(tank_run: overtop.Run) -> None:
+    """Away from the free surface and the bottom layer, |p - rho0 g (H - y)| < 2 % of rho0 g H."""
+    H, dp = 0.3, tank_run.attrs["dp"]
+    s = tank_run.snapshot(-1)
+    f = s.fluid
+    y, p = s.y[f], s.p[f]
+    inside = (y > 2 * dp) & (y < H - 3 * dp)
+    err = np.abs(p[inside] - RHO0 * G * (H - y[inside])) / (RHO0 * G * H)
+    assert err.max() < 0.02
+
+
+def test_no_particle_crosses_a_wall(tank_run: overtop.Run) -> None:
+    for i in range(tank_run.n_snapshots):
+        s = tank_run.snapshot(i)
+        f = s.fluid
+        assert s.x[f].min() > 0.0 and s.x[f].max() < 0.5 and s.y[f].min() > 0.0
+    assert tank_run.series["n_retired"][-1] == 0
+
+
+def test_mass_is_conserved_exactly(tank_run: overtop.Run) -> None:
+    m = tank_run.series["fluid_mass"]
+    assert np.all(m == m[0])
+
+
+def test_kinetic_energy_decays(tank_run: overtop.Run) -> None:
+    """The start-up ringing dies down: the last tenth's mean kinetic energy is below the peak's
+    tenth and tiny against the potential energy scale rho0 g H^2 L / 2."""
+    ek = tank_run.series["kinetic_energy"]
+    n = len(ek) // 10
+    assert ek[-n:].mean() < 0.5 * ek.max()
+    assert ek[-n:].mean() < 1e-4 * 0.5 * RHO0 * G * 0.3**2 * 0.5
