@@ -96,8 +96,8 @@ TRAIN_HM0, TRAIN_TP, TRAIN_Q = 0.05, 1.2, 2.0e-4
 
 def _write_run(path: Path, case_text: str, series: dict[str, np.ndarray], gauge_x: list[float],
                *, swl: float, depth: float, dt: float) -> Path:
-    units = {"time": "s", "gauge_eta": "m", "runup": "m", "runup_film_half": "m",
-             "runup_film_double": "m", "runup_highest_particle": "m",
+    units = {"time": "s", "gauge_eta": "m", "runup": "m", "runup_strict": "m",
+             "runup_film_tip": "m", "runup_highest_particle": "m",
              "overtopping_volume": "m3/m", "overtopping_discharge": "m3/s/m", "n_retired": "1"}
     with h5py.File(path, "w") as f:
         f.attrs.update({"format": "overtop-output", "format_version": 1, "complete": 1,
@@ -122,7 +122,7 @@ def train_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
     volume = TRAIN_Q * t
     series = {
         "time": t, "gauge_eta": np.column_stack([far, eta]), "runup": runup,
-        "runup_film_half": 1.05 * runup, "runup_film_double": 0.9 * runup,
+        "runup_strict": 0.95 * runup, "runup_film_tip": 0.9 * runup,
         "runup_highest_particle": 1.2 * runup, "overtopping_volume": volume,
         "overtopping_discharge": np.gradient(volume, t), "n_retired": np.zeros_like(t),
     }

@@ -48,6 +48,31 @@ def _cmd_params(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_validation(args: argparse.Namespace) -> int:
+    from .validation import run_validation, summarise, write_outputs
+
+    kinds = ("runup", "overtopping") if args.kind == "all" else (args.kind,)
+    resolution: str | float = args.resolution
+    try:
+        resolution = float(args.resolution)
+    except ValueError:
+        pass
+    rows = [int(i) for i in args.rows.split(",")] if args.rows else None
+    records = run_validation(kinds, resolution, args.output, jobs=args.jobs,
+                             threads=args.threads, rows=rows)
+    for path in write_outputs(records, args.output):
+        print(path)
+    for kind in kinds:
+        s = summarise(records, kind)
+        if s:
+            print(f"{kind}: mean |error| {s['mean_abs_error_pct']:.1f} %, max "
+                  f"{s['max_abs_error_pct']:.1f} %, bias {s['bias_pct']:+.1f} % "
+                  f"(earlier SPH: {s['earlier_mean_abs_error_pct']:.1f} %, "
+                  f"{s['earlier_max_abs_error_pct']:.1f} %); median "
+                  f"{s['median_wall_time_s']:.0f} s per case", file=sys.stderr)
+    return 0 if all("error_pct" in r for r in records) else 1
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="overtop", description="SPH wave run-up and overtopping, and the design formulas."
@@ -71,6 +96,17 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("params", help="list every case parameter with default and bounds")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=_cmd_params)
+
+    p = sub.add_parser("validation", help="run the Baldock et al. (2012) validation campaign")
+    p.add_argument("study", choices=["baldock2012"])
+    p.add_argument("--kind", choices=["runup", "overtopping", "all"], default="all")
+    p.add_argument("--resolution", default="medium",
+                   help="coarse | medium | fine, or a particle spacing dp in m")
+    p.add_argument("-o", "--output", default="runs/baldock2012", help="output folder")
+    p.add_argument("-j", "--jobs", type=int, default=1, help="cases run at once")
+    p.add_argument("-t", "--threads", type=int, default=0, help="threads per case")
+    p.add_argument("--rows", help="comma-separated row indices (default: all rows)")
+    p.set_defaults(func=_cmd_validation)
 
     for module in ("formulas_cli", "sweep.cli", "report.cli"):
         try:

@@ -24,6 +24,9 @@ constexpr std::int8_t kFluid = static_cast<std::int8_t>(Kind::Fluid);
 constexpr std::int8_t kMoving = static_cast<std::int8_t>(Kind::Moving);
 // Fluid densities outside these bounds (x rho0) mean the run has become unphysical.
 constexpr float kRhoLow = 0.7f, kRhoHigh = 1.3f;
+// Run-up: a particle counts when at least this many fluid particles lie within 2 dp of it
+// (more than a one-particle chain: a single-layer film particle has two).
+constexpr int kRunupNeighbours = 3;
 
 std::string fmt(double v) {
   std::ostringstream s;
@@ -219,8 +222,8 @@ std::string Simulation::physics_description() const {
 }
 
 void Simulation::sort_and_bin() {
-  P_.permute(cells_->sort_order(P_.x, P_.y));
-  cells_->build_sorted(P_.x, P_.y);
+  // Counting sort by cell; the bin's cell ranges describe the reordered particles.
+  P_.permute_state(cells_->bin(P_.x, P_.y), permute_scratch_);
 }
 
 void Simulation::equation_of_state() {
@@ -328,11 +331,14 @@ void Simulation::define_series() {
         static_cast<int>(case_.gauges.size()));
   if (case_.runup.enabled) {
     col("runup", "m",
-        "run-up: film-tip elevation above still water (film >= measure.runup.film_thickness)");
-    col("runup_highest_particle", "m",
-        "elevation of the highest fluid particle over the slope above still water");
-    col("runup_film_half", "m", "run-up with half the film thickness");
-    col("runup_film_double", "m", "run-up with twice the film thickness");
+        "run-up above still water: highest fluid particle over the slope with at least " +
+            std::to_string(kRunupNeighbours) + " fluid neighbours within 2 dp");
+    col("runup_highest_particle", "m", "highest fluid particle over the slope, above still water");
+    col("runup_strict", "m",
+        "as runup with twice the neighbours (" + std::to_string(2 * kRunupNeighbours) + ")");
+    col("runup_film_tip", "m",
+        "end of the continuous film (>= measure.runup.film_thickness) on the slope, above still "
+        "water");
   }
   if (case_.overtopping.enabled) {
     col("overtopping_volume", "m3/m",
@@ -358,11 +364,9 @@ void Simulation::record_series() {
     row.push_back(measures::surface_at(P_, case_.numerics.kernel, res_.h, res_.mass, xg, case_.dp) -
                   (std::isnan(res_.swl) ? 0.0 : res_.swl));
   if (case_.runup.enabled) {
-    const auto r = measures::runup(P_, case_.runup, res_.swl, case_.dp, res_.film);
-    row.push_back(r.film_tip);
-    row.push_back(r.highest_particle);
-    row.push_back(measures::runup(P_, case_.runup, res_.swl, case_.dp, 0.5 * res_.film).film_tip);
-    row.push_back(measures::runup(P_, case_.runup, res_.swl, case_.dp, 2.0 * res_.film).film_tip);
+    const auto r =
+        measures::runup(P_, *cells_, case_.runup, res_.swl, case_.dp, res_.film, kRunupNeighbours);
+    row.insert(row.end(), {r.connected, r.highest_particle, r.connected_strict, r.film_tip});
   }
   if (case_.overtopping.enabled) {
     row.push_back(overtopped_);

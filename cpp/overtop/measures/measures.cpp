@@ -14,13 +14,16 @@ double surface_at(const Particles& P, KernelType kernel, double h, double mass, 
                   double dp) {
   return kernels::with_kernel(kernel, h, [&](auto K) {
     const double reach = K.support_radius;
-    // Fluid particles within one support of the line, from the cells of its column.
+    // Particles within one support of the line: fluid, and walls (so the bed counts as
+    // "not air" and the kernel is not truncated next to it).
     std::vector<std::size_t> near;
-    for (std::size_t j = 0; j < P.size(); ++j)
-      if (P.is_fluid(j) && std::fabs(P.x[j] - x_g) < reach) near.push_back(j);
-    if (near.empty()) return kNaN;
-    double y_low = std::numeric_limits<double>::infinity();
-    for (auto j : near) y_low = std::min(y_low, P.y[j]);
+    double y_low = std::numeric_limits<double>::infinity(), y_high = -y_low;
+    for (std::size_t j = 0; j < P.size(); ++j) {
+      if (std::fabs(P.x[j] - x_g) >= reach) continue;
+      near.push_back(j);
+      if (P.is_fluid(j)) y_low = std::min(y_low, P.y[j]), y_high = std::max(y_high, P.y[j]);
+    }
+    if (!std::isfinite(y_low)) return kNaN;
     auto fraction = [&](double yq) {
       double s = 0.0;
       for (auto j : near) {
@@ -30,10 +33,13 @@ double surface_at(const Particles& P, KernelType kernel, double h, double mass, 
       }
       return s;
     };
+    // Up from the lowest fluid particle: into the water (fraction >= 1/2), then out of it.
     const double step = 0.25 * dp;
-    double prev_y = y_low, prev_f = fraction(y_low);
-    if (prev_f < 0.5) return kNaN;
-    for (double yq = y_low + step;; yq += step) {
+    double yq = y_low;
+    while (fraction(yq) < 0.5)
+      if ((yq += step) > y_high + reach) return kNaN;  // no continuous water on this line
+    double prev_y = yq, prev_f = fraction(yq);
+    for (yq += step;; yq += step) {
       const double f = fraction(yq);
       if (f < 0.5) return prev_y + (prev_f - 0.5) / (prev_f - f) * (yq - prev_y);
       prev_y = yq, prev_f = f;
@@ -41,45 +47,72 @@ double surface_at(const Particles& P, KernelType kernel, double h, double mass, 
   });
 }
 
-RunupResult runup(const Particles& P, const RunupSpec& slope, double swl, double dp, double film) {
+RunupResult runup(const Particles& P, const CellList& cells, const RunupSpec& slope, double swl,
+                  double dp, double film, int min_neighbours) {
   const Vec2 A = slope.slope_start, B = slope.slope_end;
   const double L = (B - A).norm();
   const Vec2 t = (B - A) / L, n(-t.y(), t.x());
   // Still-water shoreline on the slope: where the slope line reaches y = swl.
   const double s0 = std::clamp((swl - A.y()) / t.y(), 0.0, L);
   const double reach = L + 2.0 * dp;  // bins up to (and just past) the end of the slope
+  const double film_cap = std::max(4.0 * dp, 4.0 * film);  // ignore spray high above the slope
   const int nbins = static_cast<int>(std::ceil(reach / dp)) + 1;
   std::vector<int> count(nbins, 0);
   std::vector<double> s_max(nbins, -1.0);
-  RunupResult r{kNaN, kNaN};
-  const double film_cap = std::max(4.0 * dp, 4.0 * film);  // ignore spray high above the slope
-  double highest = -std::numeric_limits<double>::infinity();
+  std::vector<std::size_t> over;  // fluid particles over the slope
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (!P.is_fluid(i)) continue;
     const Vec2 d(P.x[i] - A.x(), P.y[i] - A.y());
     const double s = d.dot(t), nn = d.dot(n);
     if (s < s0 || s > reach || nn < -dp || nn > film_cap) continue;
-    highest = std::max(highest, P.y[i]);
+    over.push_back(i);
     const int b = static_cast<int>(s / dp);
     ++count[b];
     s_max[b] = std::max(s_max[b], s);
   }
-  if (std::isfinite(highest)) r.highest_particle = highest - swl;
+  RunupResult r{0.0, 0.0, 0.0, 0.0};  // 0 until the water climbs above the still level
+  const double r2 = 4.0 * dp * dp;
+  auto neighbours = [&](std::size_t i) {
+    int c = 0;
+    cells.for_each_range(P.x[i], P.y[i], [&](std::size_t b, std::size_t e) {
+      for (std::size_t j = b; j < e; ++j) {
+        const double dx = P.x[i] - P.x[j], dy = P.y[i] - P.y[j];
+        c += (j != i && P.is_fluid(j) && dx * dx + dy * dy < r2);
+      }
+    });
+    return c;
+  };
+  // The front is where the water reaches along the slope: R is the slope's elevation at the
+  // furthest qualifying particle's projection (the wetted line), not the particle's own height.
+  auto elevation = [&](double s) { return A.y() + std::min(s, L) * t.y() - swl; };
+  std::vector<std::pair<double, std::size_t>> by_s;
+  by_s.reserve(over.size());
+  for (auto i : over) by_s.emplace_back((Vec2(P.x[i] - A.x(), P.y[i] - A.y())).dot(t), i);
+  std::sort(by_s.begin(), by_s.end(),
+            [](const auto& a, const auto& b) { return a.first > b.first; });
+  bool have_connected = false;
+  for (const auto& [s, i] : by_s) {
+    if (!(r.highest_particle > 0.0)) r.highest_particle = elevation(s);
+    const int c = neighbours(i);
+    if (!have_connected && c >= min_neighbours) {
+      r.connected = elevation(s);
+      have_connected = true;
+    }
+    if (c >= 2 * min_neighbours) {
+      r.connected_strict = elevation(s);
+      break;
+    }
+  }
   const int needed = std::max(1, static_cast<int>(std::ceil(film / dp - 1e-9)));
-  int b = static_cast<int>(s0 / dp), last_wet = -1, gap = 0;
-  for (; b < nbins; ++b) {
+  int last_wet = -1, gap = 0;
+  for (int b = static_cast<int>(s0 / dp); b < nbins; ++b) {
     if (count[b] >= needed) {
       last_wet = b, gap = 0;
     } else if (++gap > 1) {
       break;
     }
   }
-  if (last_wet >= 0) {
-    const double s_tip = std::min(s_max[last_wet], L);
-    r.film_tip = A.y() + s_tip * t.y() - swl;
-  } else {
-    r.film_tip = 0.0;
-  }
+  if (last_wet >= 0) r.film_tip = A.y() + std::min(s_max[last_wet], L) * t.y() - swl;
   return r;
 }
 

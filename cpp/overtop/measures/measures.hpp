@@ -11,22 +11,29 @@
 namespace overtop::measures {
 
 /// Free-surface elevation at a vertical line x = x_g: scanning up from the lowest fluid particle
-/// near the line, the first height where the kernel-interpolated fluid fraction
-/// sum_j (m / rho_j) W(|x - x_j|) falls below 1/2. Spray above the continuous column is ignored.
-/// Returns the surface y (m), or NaN where the line is dry.
+/// near the line, the kernel-interpolated fraction sum_j (m / rho_j) W(|x - x_j|) over fluid and
+/// wall particles first rises above 1/2 (in the water) and then falls below it: that height is
+/// the surface. Spray above the continuous column is ignored. NaN where the line is dry.
 double surface_at(const Particles& P, KernelType kernel, double h, double mass, double x_g,
                   double dp);
 
-/// Run-up on a plane slope: particles are projected onto the slope line (s along it, n normal
-/// to it into the fluid) and binned along s in bins of width dp. A bin is wet when the water in
-/// it is at least `film` thick (particle count x dp^2 / bin width). From the still-water
-/// shoreline the front advances over wet bins, bridging single dry bins; the tip is the
-/// furthest particle in the last wet bin, and R is its elevation on the slope above still water.
+/// Run-up on a plane slope: the elevation above still water of the wetted line, i.e. of the slope
+/// surface at the furthest point s along the slope that the water reaches. Particles over the
+/// slope are those whose projection s on the slope line lies between the still-water shoreline
+/// and the slope's end and whose normal distance above it is at most max(4 dp, 4 film).
+///  - connected: the furthest such particle with at least `min_neighbours` fluid particles within
+///    2 dp, i.e. part of a body of water more than a one-particle chain; isolated droplets,
+///    pairs and single-particle filaments do not count (the default run-up);
+///  - highest_particle: the furthest such particle, whatever its neighbours;
+///  - connected_strict: as `connected` with twice the neighbours (sensitivity);
+///  - film_tip: the slope elevation at the end of the continuous film: bins of width dp along
+///    s are wet when they hold at least film/dp particles (film thickness x bin width / dp^2),
+///    the front advances over wet bins from the shoreline, bridging single dry bins.
 struct RunupResult {
-  double film_tip;          // R by the film criterion (m above still water)
-  double highest_particle;  // R of the highest fluid particle over the slope (m)
+  double connected, highest_particle, connected_strict, film_tip;  // m above still water
 };
-RunupResult runup(const Particles& P, const RunupSpec& slope, double swl, double dp, double film);
+RunupResult runup(const Particles& P, const CellList& cells, const RunupSpec& slope, double swl,
+                  double dp, double film, int min_neighbours);
 
 /// Net volume per metre of crest width that crossed x = x_c in +x during a step
 /// (m^3/m; +1 particle volume per left-to-right crossing, -1 per return).

@@ -476,8 +476,9 @@ def incident_waves(
 class Measured:
     """What the SPH run measured in the window [t_start, t_end] (s).
 
-    Run-up (m above SWL): ``runup`` the film-tip criterion (maximum), ``runup_film_half`` /
-    ``runup_film_double`` with half / twice the film thickness, ``runup_highest_particle``;
+    Run-up (m above SWL): ``runup`` the connected-water criterion (maximum), ``runup_strict``
+    with twice the neighbours, ``runup_film_tip`` the continuous-film tip and
+    ``runup_highest_particle``;
     ``runup_truncated`` when the front reached the top of the run-up slope (``slope_top``), so
     the untruncated run-up is larger. For wave trains ``runup_2pct`` is the level exceeded by 2 %
     of the waves (from ``n_runup_peaks`` individual peaks) and ``runup_mean_peak`` their mean.
@@ -488,8 +489,8 @@ class Measured:
     t_start: float
     t_end: float
     runup: float
-    runup_film_half: float
-    runup_film_double: float
+    runup_strict: float
+    runup_film_tip: float
     runup_highest_particle: float
     runup_truncated: bool
     runup_2pct: float
@@ -509,8 +510,8 @@ class Measured:
         return [
             ("window", f"{fmt(self.t_start)} – {fmt(self.t_end)}", "s"),
             ("run-up R (film tip, maximum)", self.runup, "m"),
-            ("run-up, half film thickness", self.runup_film_half, "m"),
-            ("run-up, double film thickness", self.runup_film_double, "m"),
+            ("run-up, twice the neighbours", self.runup_strict, "m"),
+            ("run-up, continuous-film tip", self.runup_film_tip, "m"),
             ("run-up, highest fluid particle", self.runup_highest_particle, "m"),
             ("run-up reached the top of the slope", self.runup_truncated, ""),
             ("run-up R2% (wave trains)", self.runup_2pct, "m"),
@@ -617,8 +618,8 @@ def measured(
         t_start=float(t[0]) if window is not None else 0.0,
         t_end=float(t[-1]),
         runup=R,
-        runup_film_half=_nanmax(part("runup_film_half")),
-        runup_film_double=_nanmax(part("runup_film_double")),
+        runup_strict=_nanmax(part("runup_strict")),
+        runup_film_tip=_nanmax(part("runup_film_tip")),
         runup_highest_particle=_nanmax(part("runup_highest_particle")),
         runup_truncated=truncated,
         runup_2pct=r2,
@@ -1002,8 +1003,8 @@ def plot_runup(run: Run, comp: RunComparison) -> Figure:
     ax = fig.subplots()
     t = np.asarray(run.series["time"], dtype=float)
     for key, label, style in (("runup", "film tip (R)", "-"),
-                              ("runup_film_half", "half film thickness", ":"),
-                              ("runup_film_double", "double film thickness", "--"),
+                              ("runup_strict", "twice the neighbours", ":"),
+                              ("runup_film_tip", "continuous-film tip", "--"),
                               ("runup_highest_particle", "highest particle", "-.")):
         a = run.series.get(key)
         if a is not None and np.isfinite(a).any():

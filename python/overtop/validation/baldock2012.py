@@ -1,0 +1,241 @@
+"""The Baldock, Peiris & Hogg (2012) campaign: solitary-wave run-up on a 1:9.31 plane beach and
+single-wave overtopping of the same beach truncated at a crest of freeboard Z.
+
+Baldock, T.E., Peiris, D. & Hogg, A.J. (2012). Overtopping of solitary waves and solitary bores
+on a plane beach. Proc. R. Soc. A 468, 3494-3516. Laboratory values (digitised) and the earlier
+SPH study's results are in overtop/data/baldock2012_{runup,overtopping}.csv.
+
+Every case is built from one template (overtop.scenes.solitary_beach) with the same physics;
+only d, H (at the toe) and Z change from row to row.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import time
+from collections.abc import Sequence
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import asdict, dataclass
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..scenes import solitary_beach
+
+TAN_BETA = 0.1074  # 1:9.31 (Baldock et al. 2012)
+KINDS = ("runup", "overtopping")
+
+
+@dataclass(frozen=True)
+class Row:
+    """One laboratory case. R in R/d; V in L per metre of crest."""
+
+    kind: str
+    d: float  # still-water depth, m
+    H: float  # wave height at the toe, m
+    Z: float | None  # crest freeboard above still water, m (overtopping)
+    lab: float  # R/d or V (L/m)
+    earlier_sph: float  # the earlier SPH study's value, same unit
+
+    @property
+    def label(self) -> str:
+        z = f"_Z{self.Z:g}" if self.Z is not None else ""
+        return f"{self.kind}_d{self.d:g}_H{self.H:g}{z}"
+
+
+def _read_csv(name: str) -> list[dict[str, str]]:
+    text = resources.files("overtop").joinpath("data", name).read_text(encoding="utf-8")
+    lines = [ln for ln in text.splitlines() if ln and not ln.startswith("#")]
+    return list(csv.DictReader(lines))
+
+
+def load_rows(kind: str) -> list[Row]:
+    """The laboratory rows of one kind ("runup" or "overtopping")."""
+    if kind == "runup":
+        return [
+            Row("runup", float(r["d_m"]), float(r["H_m"]), None, float(r["R_over_d"]),
+                float(r["thesis_sph_R_over_d"]))
+            for r in _read_csv("baldock2012_runup.csv")
+        ]
+    if kind == "overtopping":
+        return [
+            Row("overtopping", float(r["d_m"]), float(r["H_m"]), float(r["Z_m"]),
+                float(r["V_L_per_m"]), float(r["thesis_sph_V_L_per_m"]))
+            for r in _read_csv("baldock2012_overtopping.csv")
+        ]
+    raise ValueError(f"kind: expected one of {KINDS}, got {kind!r}")
+
+
+def build_cases(
+    rows: Sequence[Row], resolution: str | float, numerics: dict[str, Any] | None = None,
+    threads: int = 0,
+) -> list[dict[str, Any]]:
+    """One case dict per row, all from the same template and physics."""
+    return [
+        solitary_beach(depth=r.d, height=r.H, tan_beta=TAN_BETA, freeboard=r.Z,
+                       resolution=resolution, numerics=numerics, threads=threads,
+                       name=f"{r.label}_{resolution if isinstance(resolution, str) else 'dp'}",
+                       output_interval=0.25)
+        for r in rows
+    ]
+
+
+def _run_one(args: tuple[Row, dict[str, Any], str]) -> dict[str, Any]:
+    from .. import SimulationError, simulate
+
+    row, case, out_dir = args
+    out = Path(out_dir)
+    record_path = out / f"{case['case']['name']}.json"
+    if record_path.is_file():  # resume: a finished case is not recomputed
+        return json.loads(record_path.read_text())
+    record: dict[str, Any] = {**asdict(row), "case": case["case"]["name"],
+                              "dp": case["resolution"]["dp"]}
+    t0 = time.perf_counter()
+    try:
+        run = simulate(case, output=out / f"{case['case']['name']}.h5", overwrite=True)
+        s = run.series
+        toe = s["gauge_eta"][:, -1]
+        record.update(
+            status=run.status,
+            wall_time_s=time.perf_counter() - t0,
+            n_particles=int(run.attrs["n_particles"]),
+            H_toe=float(np.nanmax(toe)),
+            R_over_d=float(np.nanmax(s["runup"]) / row.d),
+            R_highest_over_d=float(np.nanmax(s["runup_highest_particle"]) / row.d),
+            R_strict_over_d=float(np.nanmax(s["runup_strict"]) / row.d),
+            R_film_over_d=float(np.nanmax(s["runup_film_tip"]) / row.d),
+            V_L_per_m=run.overtopping_volume,
+        )
+        sph = record["R_over_d"] if row.kind == "runup" else record["V_L_per_m"]
+        record["sph"] = sph
+        record["error_pct"] = 100.0 * (sph - row.lab) / row.lab
+        record["earlier_error_pct"] = 100.0 * (row.earlier_sph - row.lab) / row.lab
+    except SimulationError as e:
+        record.update(status=f"failed: {e}", wall_time_s=time.perf_counter() - t0)
+    tmp = record_path.with_suffix(".json.tmp")
+    tmp.write_text(json.dumps(record, indent=1))
+    os.replace(tmp, record_path)
+    return record
+
+
+def run_validation(
+    kinds: Sequence[str] = KINDS,
+    resolution: str | float = "medium",
+    out_dir: str | os.PathLike[str] = "runs/baldock2012",
+    jobs: int = 1,
+    threads: int = 0,
+    numerics: dict[str, Any] | None = None,
+    rows: Sequence[int] | None = None,
+) -> list[dict[str, Any]]:
+    """Runs the campaign (resumable: finished cases are read back), returns one record per case.
+
+    jobs cases run at once in separate processes with `threads` OpenMP threads each.
+    """
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    work: list[tuple[Row, dict[str, Any], str]] = []
+    for kind in kinds:
+        selected = load_rows(kind)
+        if rows is not None:
+            selected = [selected[i] for i in rows if i < len(selected)]
+        cases = build_cases(selected, resolution, numerics, threads)
+        work += [(r, c, str(out)) for r, c in zip(selected, cases, strict=True)]
+    if jobs <= 1:
+        return [_run_one(w) for w in work]
+    with ProcessPoolExecutor(max_workers=jobs) as pool:
+        return list(pool.map(_run_one, work))
+
+
+def summarise(records: Sequence[dict[str, Any]], kind: str) -> dict[str, float]:
+    """Mean and max |error| (%), bias (mean signed error, %), for SPH and the earlier study."""
+    ok = [r for r in records if r["kind"] == kind and "error_pct" in r]
+    if not ok:
+        return {}
+    e = np.array([r["error_pct"] for r in ok])
+    p = np.array([r["earlier_error_pct"] for r in ok])
+    w = np.array([r["wall_time_s"] for r in ok])
+    return {
+        "cases": len(ok), "mean_abs_error_pct": float(np.mean(np.abs(e))),
+        "max_abs_error_pct": float(np.max(np.abs(e))), "bias_pct": float(np.mean(e)),
+        "earlier_mean_abs_error_pct": float(np.mean(np.abs(p))),
+        "earlier_max_abs_error_pct": float(np.max(np.abs(p))),
+        "earlier_bias_pct": float(np.mean(p)),
+        "median_wall_time_s": float(np.median(w)), "max_wall_time_s": float(np.max(w)),
+    }
+
+
+def write_outputs(records: Sequence[dict[str, Any]], out_dir: str | os.PathLike[str]) -> list[Path]:
+    """Table (CSV), summary (Markdown) and plots (PNG) of a campaign."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out = Path(out_dir)
+    paths = []
+    keys = sorted({k for r in records for k in r if k != "Z"} | {"Z"})
+    table = out / "baldock2012_table.csv"
+    with table.open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys)
+        w.writeheader()
+        w.writerows(records)
+    paths.append(table)
+    lines = ["# Baldock et al. (2012): SPH vs laboratory vs the earlier SPH study", ""]
+    for kind in KINDS:
+        s = summarise(records, kind)
+        if not s:
+            continue
+        unit = "R/d" if kind == "runup" else "V (L/m)"
+        lines += [f"## {kind} ({s['cases']} cases, {unit})", "",
+                  "| | mean abs error | max abs error | bias |", "|---|---|---|---|",
+                  f"| overtop | {s['mean_abs_error_pct']:.1f} % | {s['max_abs_error_pct']:.1f} % "
+                  f"| {s['bias_pct']:+.1f} % |",
+                  f"| earlier SPH study | {s['earlier_mean_abs_error_pct']:.1f} % | "
+                  f"{s['earlier_max_abs_error_pct']:.1f} % | {s['earlier_bias_pct']:+.1f} % |", "",
+                  f"Wall time per case: median {s['median_wall_time_s']:.0f} s, "
+                  f"max {s['max_wall_time_s']:.0f} s.", "",
+                  "| d (m) | H (m) | Z (m) | lab | overtop | error | earlier | dp (m) | N | "
+                  "wall (s) |", "|---|---|---|---|---|---|---|---|---|---|"]
+        for r in records:
+            if r["kind"] != kind or "error_pct" not in r:
+                continue
+            z = f"{r['Z']:g}" if r.get("Z") is not None else "-"
+            lines.append(
+                f"| {r['d']:g} | {r['H']:g} | {z} | {r['lab']:.3f} | {r['sph']:.3f} | "
+                f"{r['error_pct']:+.1f} % | {r['earlier_sph']:.3f} | {r['dp']:.4f} | "
+                f"{r['n_particles']} | {r['wall_time_s']:.0f} |")
+        lines.append("")
+    summary = out / "baldock2012_summary.md"
+    summary.write_text("\n".join(lines))
+    paths.append(summary)
+
+    for kind in KINDS:
+        rs = [r for r in records if r["kind"] == kind and "sph" in r]
+        if not rs:
+            continue
+        fig, ax = plt.subplots(figsize=(6, 4.2))
+        if kind == "runup":
+            x = np.array([r["H"] / r["d"] for r in rs])
+            ax.set_xlabel("H/d")
+            ax.set_ylabel("R/d")
+        else:
+            x = np.array([r["H"] for r in rs])
+            ax.set_xlabel("H at the toe (m)")
+            ax.set_ylabel("V (L/m)")
+        ax.plot(x, [r["lab"] for r in rs], "ko", label="laboratory (Baldock et al. 2012)")
+        ax.plot(x, [r["earlier_sph"] for r in rs], "s", mfc="none", color="tab:gray",
+                label="earlier SPH study")
+        ax.plot(x, [r["sph"] for r in rs], "^", color="tab:blue", label="overtop")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+        ax.set_title(f"Baldock et al. (2012) {kind}, 1:9.31 beach")
+        fig.tight_layout()
+        png = out / f"baldock2012_{kind}.png"
+        fig.savefig(png, dpi=120)
+        plt.close(fig)
+        paths.append(png)
+    return paths
