@@ -121,6 +121,7 @@ class Simulation {
   Resolved res_;
   Particles P_;
   std::unique_ptr<CellList> cells_;
+  PermuteScratch permute_scratch_;  // sort_and_bin's reorder buffers, reused every step
   std::unique_ptr<Interaction> interaction_;
   std::unique_ptr<Integrator> integrator_;
   std::unique_ptr<waves::SolitaryWave> paddle_wave_;

@@ -25,10 +25,11 @@ int CellList::cell_y(double py) const {
   return std::clamp(c, 0, ny_ - 1);
 }
 
-std::vector<std::size_t> CellList::sort_order(const std::vector<double>& x,
-                                              const std::vector<double>& y) {
+const std::vector<std::uint32_t>& CellList::bin(const std::vector<double>& x,
+                                                const std::vector<double>& y) {
   const std::size_t n = x.size(), ncell = start_.size() - 1;
   cell_of_.resize(n);
+  order_.resize(n);
   std::fill(start_.begin(), start_.end(), 0);
   for (std::size_t i = 0; i < n; ++i) {
     cell_of_[i] = static_cast<std::uint32_t>(cell_y(y[i]) * nx_ + cell_x(x[i]));
@@ -36,9 +37,15 @@ std::vector<std::size_t> CellList::sort_order(const std::vector<double>& x,
   }
   for (std::size_t c = 0; c < ncell; ++c) start_[c + 1] += start_[c];
   // Counting sort, stable: particles keep their relative order inside a cell.
-  std::vector<std::size_t> next(start_.begin(), start_.end() - 1), order(n);
-  for (std::size_t i = 0; i < n; ++i) order[next[cell_of_[i]]++] = i;
-  return order;
+  next_.assign(start_.begin(), start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) order_[next_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+  return order_;
+}
+
+std::vector<std::size_t> CellList::sort_order(const std::vector<double>& x,
+                                              const std::vector<double>& y) {
+  const auto& o = bin(x, y);
+  return std::vector<std::size_t>(o.begin(), o.end());
 }
 
 void CellList::build_sorted(const std::vector<double>& x, const std::vector<double>& y) {

@@ -16,8 +16,13 @@ class CellList {
   /// Grid over [x_min, x_max] x [y_min, y_max] with cells of side >= cell_size (m).
   CellList(double x_min, double x_max, double y_min, double y_max, double cell_size);
 
-  /// Bins the points and returns the order that sorts them by cell (new i <- old order[i]).
-  /// Points outside the grid are clamped into the border cells.
+  /// Bins the points and returns the order that sorts them by cell (new i <- old order[i]),
+  /// stable inside a cell; the cell ranges then describe the points reordered by it, so no
+  /// build_sorted is needed. Points outside the grid are clamped into the border cells. Reuses
+  /// its buffers: no allocation once the particle count has been reached.
+  const std::vector<std::uint32_t>& bin(const std::vector<double>& x, const std::vector<double>& y);
+
+  /// As bin, returning a copy of the order (for tests).
   std::vector<std::size_t> sort_order(const std::vector<double>& x, const std::vector<double>& y);
 
   /// Rebuilds cell ranges for points already sorted by `sort_order`.
@@ -51,7 +56,8 @@ class CellList {
   double x_min_, y_min_, size_, inv_size_;
   int nx_, ny_;
   std::vector<std::size_t> start_;  // start_[c] .. start_[c+1]: particles of cell c
-  std::vector<std::uint32_t> cell_of_;
+  std::vector<std::uint32_t> cell_of_, order_;
+  std::vector<std::size_t> next_;
 };
 
 /// O(N^2) reference search: all j != i with |x_i - x_j| < radius, sorted. For tests/debugging.

@@ -33,6 +33,30 @@ void Particles::permute(const std::vector<std::size_t>& order) {
   });
 }
 
+namespace {
+
+template <class T, class I>
+void gather_into(std::vector<T>& a, const std::vector<I>& order, std::vector<T>& scratch) {
+  const std::size_t n = order.size();
+  scratch.resize(n);
+  const T* src = a.data();
+  T* dst = scratch.data();
+  const I* o = order.data();
+  for (std::size_t i = 0; i < n; ++i) dst[i] = src[o[i]];
+  a.swap(scratch);
+}
+
+}  // namespace
+
+void Particles::permute_state(const std::vector<std::uint32_t>& order, PermuteScratch& s) {
+  gather_into(x, order, s.d), gather_into(y, order, s.d);
+  gather_into(u, order, s.f), gather_into(v, order, s.f), gather_into(rho, order, s.f);
+  gather_into(nx, order, s.f), gather_into(ny, order, s.f);
+  gather_into(u0, order, s.f), gather_into(v0, order, s.f), gather_into(rho0, order, s.f);
+  gather_into(kind, order, s.b);
+  gather_into(id, order, s.i);
+}
+
 void Particles::compact(const std::vector<char>& keep) {
   for_each_array(*this, [&keep](auto& a) {
     std::size_t k = 0;

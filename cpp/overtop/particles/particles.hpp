@@ -10,6 +10,14 @@ namespace overtop {
 /// Particle kinds, as written in the output `type` dataset.
 enum class Kind : std::int8_t { Fluid = 0, Boundary = 1, Moving = 2 };
 
+/// Buffers reused by Particles::permute_state, one per element type (no allocation per step).
+struct PermuteScratch {
+  std::vector<double> d;
+  std::vector<float> f;
+  std::vector<std::int8_t> b;
+  std::vector<std::int32_t> i;
+};
+
 struct Particles {
   // State (per particle).
   std::vector<double> x, y;  // m
@@ -34,6 +42,12 @@ struct Particles {
                  float nxi = 0.0f, float nyi = 0.0f);
   /// Reorders every array by `order` (new index i takes old index order[i]).
   void permute(const std::vector<std::size_t>& order);
+  /// Reorders the state (x, y, u, v, rho, kind, id, nx, ny) and the integrators' history
+  /// (u0, v0, rho0) by `order`, swapping through `scratch`. The arrays that are recomputed before
+  /// they are read, p (equation of state), ax, ay, drho (interactions) and x0, y0 (set by every
+  /// integrator at the start of a step), are left in the old order: call this only at the start
+  /// of a step, before the derivatives are evaluated.
+  void permute_state(const std::vector<std::uint32_t>& order, PermuteScratch& scratch);
   /// Keeps only the particles with keep[i] != 0, preserving order.
   void compact(const std::vector<char>& keep);
   /// Saves the state at the start of a step.
