@@ -1,9 +1,12 @@
 #include "overtop/case/parse.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -20,6 +23,24 @@ namespace {
 constexpr double kSolitaryHeightLimit = 0.78;  // limiting H/d of a solitary wave
 constexpr double kMaxParticles = 5e7;          // domain area / dp^2 above this is refused
 constexpr double kMinCellsPerSide = 4.0;       // dp must be below min(width, height) / 4
+constexpr double kMaxSnapshots = 1e6;          // run.end_time / run.output_interval above this
+constexpr double kMaxSeriesRows = 2e7;         // time-series samples (20 per snapshot at most)
+constexpr double kMaxCoordinateOverDp = 1e9;   // |x| / dp above this: the lattice loses precision
+constexpr std::size_t kMaxPolylinePoints = 10000;  // the self-crossing check is O(n^2)
+constexpr std::size_t kMaxGauges = 1000;
+constexpr std::size_t kMaxKeyParts = 64;  // a.b.c...: toml++ recurses once per part
+constexpr double kMaxSoundSpeed = 1e4;    // m/s: numerics.c0 above this is refused
+
+// Memory a run needs, for the check against the memory available (docs/robustness.md).
+// Measured: the peak resident memory of overtop-run grows by about 150 B per particle (a still
+// tank of 0.25 M and 1.0 M particles, 2 threads: 47.9 MB and 159.3 MB peak, i.e. 151 B/particle
+// and about 10 MB for the program). Per particle the engine holds 85 B of state (particles.hpp),
+// the sort order and cell index (12 B), the rest positions by id (8 B), the scene builder's
+// lattice (24 B, during the build) and vector growth; 256 B covers the worst case of a vector
+// that has just doubled its capacity.
+constexpr double kBytesPerParticle = 256.0;
+constexpr double kBytesPerCell = 16.0;  // the cell list's start offsets and their working copy
+constexpr double kBaseBytes = 64e6;     // the program, HDF5 and OpenMP, with room to spare
 
 using Keys = std::vector<std::string>;
 
@@ -321,6 +342,10 @@ void check_point_count(const std::vector<Vec2>& p, std::size_t min_count, const 
     throw CaseError(path, "needs at least " + std::to_string(min_count) + " points, got " +
                               std::to_string(p.size()));
   }
+  if (p.size() > kMaxPolylinePoints) {
+    throw CaseError(path, std::to_string(p.size()) + " points, more than the limit " +
+                              std::to_string(kMaxPolylinePoints) + " (simplify the line)");
+  }
 }
 
 void check_no_zero_length(const std::vector<Vec2>& p, bool closed, const std::string& path) {
@@ -434,6 +459,15 @@ void parse_domain(const toml::table& root, Case& c) {
       << " particles (domain area / dp^2), more than the limit " << kMaxParticles;
     throw CaseError("resolution.dp", s.str());
   }
+  const double far =
+      std::max({std::abs(c.x_min), std::abs(c.x_max), std::abs(c.y_min), std::abs(c.y_max)});
+  if (far / c.dp > kMaxCoordinateOverDp) {
+    const bool x_far = std::max(std::abs(c.x_min), std::abs(c.x_max)) == far;
+    throw CaseError(x_far ? "domain.x" : "domain.y",
+                    "reaches " + num(far) + " m from the origin, " + num(far / c.dp) +
+                        " dp: more than " + num(kMaxCoordinateOverDp) +
+                        " dp, where positions lose their precision (move the origin closer)");
+  }
 }
 
 void parse_fluid_region(const toml::table& t, const std::string& path, const Case& c,
@@ -539,6 +573,11 @@ void parse_measure(const toml::table& root, Case& c) {
   const toml::table& t = section(root, "", "measure", {"gauges", "runup", "overtopping"});
   if (const toml::node* n = t.get("gauges")) {
     c.gauges = as_floats(*n, "measure.gauges");
+    if (c.gauges.size() > kMaxGauges) {
+      throw CaseError("measure.gauges", std::to_string(c.gauges.size()) +
+                                            " gauges, more than the limit " +
+                                            std::to_string(kMaxGauges));
+    }
     for (std::size_t i = 0; i < c.gauges.size(); ++i) {
       check_inside_x(c, c.gauges[i], item("measure.gauges", i));
     }
@@ -633,6 +672,227 @@ void check_wavemaker(const Case& c) {
   }
 }
 
+// ---- resources: particle count, memory, output volume ---------------------------------------
+
+std::string gigabytes(double bytes) {
+  std::ostringstream s;
+  s.precision(3);
+  s << bytes / 1e9 << " GB";
+  return s.str();
+}
+
+/// Upper estimate of the fluid particles: each region's area on the dp lattice (a level region
+/// filled from the domain floor to its level), at most the whole domain.
+double estimated_fluid_particles(const Case& c) {
+  const double dp = c.dp;
+  double n = 0.0;
+  for (const FluidRegionSpec& r : c.fluid) {
+    if (r.kind == FluidRegionSpec::Kind::Level) {
+      n += ((r.x_max - r.x_min) / dp + 1.0) * ((r.level - c.y_min) / dp + 1.0);
+    } else {
+      double perimeter = 0.0;
+      for (std::size_t i = 0; i < r.polygon.size(); ++i)
+        perimeter += (r.polygon[(i + 1) % r.polygon.size()] - r.polygon[i]).norm();
+      n += std::abs(polygon_area(r.polygon)) / (dp * dp) + perimeter / dp + 1.0;
+    }
+  }
+  const double domain = ((c.x_max - c.x_min) / dp + 1.0) * ((c.y_max - c.y_min) / dp + 1.0);
+  return std::min(n, domain);
+}
+
+/// Upper estimate of the wall particles: one per dp along every segment, per layer, and the
+/// arcs round the corners (at most pi * layer radius / dp per layer and corner).
+double estimated_wall_particles(const Case& c) {
+  const Numerics& nm = c.numerics;
+  const int default_layers = nm.boundary == BoundaryType::MonaghanKos ? 1 : nm.boundary_layers;
+  double n = 0.0;
+  for (const WallSpec& w : c.walls) {
+    const double layers = w.layers > 0 ? w.layers : default_layers;
+    double per_layer = 1.0;
+    for (std::size_t s = 0; s + 1 < w.points.size(); ++s)
+      per_layer += std::max(1.0, (w.points[s + 1] - w.points[s]).norm() / c.dp + 0.5);
+    const double corners = static_cast<double>(w.points.size()) * 3.15 * layers * layers / 2.0;
+    n += layers * per_layer + corners;
+  }
+  return n;
+}
+
+/// The memory this process may still use (bytes), and where that number comes from: the
+/// environment variable OVERTOP_MEMORY_GB if set, else the smaller of MemAvailable
+/// (/proc/meminfo) and the cgroup's limit less its usage, else the physical memory.
+double available_memory(std::string& source) {
+  if (const char* env = std::getenv("OVERTOP_MEMORY_GB")) {
+    char* end = nullptr;
+    const double gb = std::strtod(env, &end);
+    if (end == env || *end != '\0' || !std::isfinite(gb) || !(gb > 0.0)) {
+      throw CaseError(
+          "OVERTOP_MEMORY_GB",
+          "environment variable must be a number of GB > 0, got \"" + std::string(env) + "\"");
+    }
+    source = "OVERTOP_MEMORY_GB";
+    return gb * 1e9;
+  }
+  double available = std::numeric_limits<double>::infinity();
+  {
+    std::ifstream meminfo("/proc/meminfo");
+    std::string key;
+    double kb = 0.0;
+    std::string unit;
+    while (meminfo >> key >> kb >> unit) {
+      if (key == "MemAvailable:") {
+        available = kb * 1024.0;
+        source = "MemAvailable in /proc/meminfo";
+        break;
+      }
+    }
+  }
+  // cgroup v2 (memory.max, "max" when unlimited) and v1 (memory.limit_in_bytes).
+  const std::pair<const char*, const char*> cgroups[] = {
+      {"/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory.current"},
+      {"/sys/fs/cgroup/memory/memory.limit_in_bytes",
+       "/sys/fs/cgroup/memory/memory.usage_in_bytes"}};
+  for (const auto& [limit_file, usage_file] : cgroups) {
+    std::ifstream limit_in(limit_file), usage_in(usage_file);
+    double limit = 0.0, usage = 0.0;
+    if (limit_in >> limit && usage_in >> usage && limit > 0.0 && limit < 1e18 &&
+        limit - usage < available) {
+      available = std::max(0.0, limit - usage);
+      source = std::string("the cgroup limit ") + limit_file + " less its usage";
+    }
+  }
+  if (std::isinf(available)) {
+    const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
+    if (pages > 0 && page > 0) {
+      available = static_cast<double>(pages) * static_cast<double>(page);
+      source = "physical memory";
+    }
+  }
+  return available;
+}
+
+/// Refuses a case that needs more particles than the limit, more memory than is available, or
+/// more snapshots than any analysis could want. Runs after the whole case is read.
+void check_resources(const Case& c) {
+  const double fluid = estimated_fluid_particles(c), wall = estimated_wall_particles(c);
+  const double particles = fluid + wall;
+  std::ostringstream count;
+  count.precision(3);
+  count << "about " << particles << " particles (" << fluid << " fluid, " << wall << " wall)";
+  if (particles > kMaxParticles) {
+    std::ostringstream s;
+    s.precision(3);
+    s << "dp = " << c.dp << " would need " << count.str() << ", more than the limit "
+      << kMaxParticles;
+    throw CaseError("resolution.dp", s.str());
+  }
+  const double width = c.x_max - c.x_min, height = c.y_max - c.y_min;
+  double cells = 1.0;
+  if (c.numerics.neighbour_search == NeighbourSearchType::CellList) {
+    // The cell is the kernel support (>= 2h for every kernel), over the domain and a margin.
+    const double cell = 2.0 * c.numerics.coefh * std::sqrt(2.0) * c.dp;
+    cells = ((width + 4.0 * cell) / cell + 1.0) * ((height + 4.0 * cell) / cell + 1.0);
+  }
+  const double bytes = kBaseBytes + particles * kBytesPerParticle + cells * kBytesPerCell;
+  std::string source;
+  const double available = available_memory(source);
+  if (bytes > available) {
+    std::ostringstream s;
+    s << "dp = " << num(c.dp) << " m needs an estimated " << gigabytes(bytes) << " of memory ("
+      << count.str() << " x " << kBytesPerParticle << " B, and the neighbour grid), more than the "
+      << gigabytes(available) << " available (" << source << ")";
+    throw CaseError("resolution.dp", s.str());
+  }
+  const double snapshots = c.run.end_time / c.run.output_interval;
+  if (snapshots > kMaxSnapshots) {
+    throw CaseError("run.output_interval",
+                    "run.end_time / run.output_interval = " + num(snapshots) +
+                        " snapshots, more than the limit " + num(kMaxSnapshots));
+  }
+  if (c.run.series_interval > 0.0 && c.run.end_time / c.run.series_interval > kMaxSeriesRows) {
+    throw CaseError(
+        "run.series_interval",
+        "run.end_time / run.series_interval = " + num(c.run.end_time / c.run.series_interval) +
+            " samples, more than the limit " + num(kMaxSeriesRows));
+  }
+}
+
+/// A case the time step cannot be computed for: no gravity and no sound speed, or a sound
+/// speed so high that pressures overflow.
+void check_sound_speed(const Case& c) {
+  const Numerics& nm = c.numerics;
+  if (nm.c0 > kMaxSoundSpeed) {
+    throw CaseError("numerics.c0", "must be at most " + num(kMaxSoundSpeed) +
+                                       " m/s (WCSPH wants about 10 x the largest flow speed), "
+                                       "got " +
+                                       num(nm.c0));
+  }
+  if (c.gravity == 0.0 && nm.c0 == 0.0) {
+    throw CaseError("fluid.gravity",
+                    "is 0, so the sound speed c0 = coefsound * sqrt(g * H_ref) would be 0 and the "
+                    "time step infinite: give numerics.c0 > 0 (m/s) for a case without gravity");
+  }
+}
+
+/// The longest chain of dotted key parts in `text` (`a.b.c` is 3), and the line where it is.
+/// A lexical over-estimate that needs no parse: any run of bare words or quoted strings joined
+/// by dots (a float like 1.5 counts as 2). toml++ nests one table per part, recursively, and a
+/// chain of some 50 000 parts overflows the stack; no case needs more than 3.
+std::pair<std::size_t, std::size_t> longest_dotted_chain(const std::string& text) {
+  const std::size_t n = text.size();
+  const auto bare = [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+  };
+  // The end of the key part starting at i (a bare word or a one-line quoted string); i if none.
+  const auto part_end = [&](std::size_t i) {
+    if (i >= n) return i;
+    if (bare(text[i])) {
+      while (i < n && bare(text[i])) ++i;
+      return i;
+    }
+    if (text[i] != '"' && text[i] != '\'') return i;
+    const char quote = text[i];
+    for (std::size_t j = i + 1; j < n && text[j] != '\n'; ++j) {
+      if (quote == '"' && text[j] == '\\') {
+        ++j;
+      } else if (text[j] == quote) {
+        return j + 1;
+      }
+    }
+    return i;
+  };
+  const auto skip_blank = [&](std::size_t i) {
+    while (i < n && (text[i] == ' ' || text[i] == '\t')) ++i;
+    return i;
+  };
+  std::size_t best = 0, best_line = 1, line = 1;
+  for (std::size_t i = 0; i < n;) {
+    std::size_t end = part_end(i);
+    if (end == i && (text[i] == '"' || text[i] == '\'')) {  // unclosed on its line: skip it
+      while (i < n && text[i] != '\n') ++i;
+      continue;
+    }
+    if (end == i) {
+      line += text[i] == '\n';
+      ++i;
+      continue;
+    }
+    std::size_t parts = 1;
+    for (;;) {
+      const std::size_t dot = skip_blank(end);
+      if (dot >= n || text[dot] != '.') break;
+      const std::size_t next = skip_blank(dot + 1);
+      const std::size_t next_end = part_end(next);
+      if (next_end == next) break;
+      ++parts;
+      end = next_end;
+    }
+    if (parts > best) best = parts, best_line = line;
+    for (std::size_t k = i; k < end; ++k) line += text[k] == '\n';
+    i = end;
+  }
+  return {best, best_line};
+}
+
 }  // namespace
 
 Case parse_case_table(const toml::table& t, const std::string& source_text) {
@@ -651,10 +911,18 @@ Case parse_case_table(const toml::table& t, const std::string& source_text) {
   parse_numerics(t, c);
   parse_run(t, c);
   check_wavemaker(c);
+  check_sound_speed(c);
+  check_resources(c);  // last: needs the whole case
   return c;
 }
 
 Case parse_case_text(const std::string& toml_text, const std::string& origin) {
+  const auto [parts, line] = longest_dotted_chain(toml_text);
+  if (parts > kMaxKeyParts) {
+    throw CaseError("<toml>", "line " + std::to_string(line) + ": a dotted key or value of " +
+                                  std::to_string(parts) + " parts, more than the limit " +
+                                  std::to_string(kMaxKeyParts) + " (" + origin + ")");
+  }
   toml::table t;
   try {
     t = toml::parse(toml_text, origin);
