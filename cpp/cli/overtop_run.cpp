@@ -2,8 +2,10 @@
 //
 //   overtop-run case.toml [--output RUN.h5] [--overwrite] [--threads N] [--end-time T] [--quiet]
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -15,8 +17,74 @@
 
 namespace {
 
-std::atomic<bool> g_stop{false};  // set by SIGINT/SIGTERM: the run stops cleanly at the next step
-extern "C" void on_signal(int) { g_stop.store(true); }
+// SIGINT/SIGTERM: the first one asks the run to stop cleanly at the next step (the file keeps
+// every snapshot, complete = 0); a second one of the same kind kills the program at once.
+std::atomic<bool> g_stop{false};
+volatile std::sig_atomic_t g_signal = 0;  // the first signal received
+extern "C" void on_signal(int sig) {
+  if (g_signal == sig) {  // the second one: the default action (async-signal-safe calls only)
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+    return;
+  }
+  if (g_signal == 0) g_signal = sig;
+  g_stop.store(true);
+}
+
+const char* signal_name(int sig) {
+  return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal";
+}
+
+/// Ends the program now, without the library destructors: after a failed write HDF5's own exit
+/// handler can crash on the file it failed to close, and the status must stay 1.
+[[noreturn]] void exit_now(int status) {
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
+  std::_Exit(status);
+}
+
+/// Refuses to start a run whose output cannot fit on its disk. The estimate (within ~30 % of the
+/// real size, above it): per snapshot 37 B per particle (x, y float64; u, v, rho, p float32; type
+/// int8; id int32) and 8 kB of HDF5 metadata; the series rows; 256 kB for the attributes.
+std::string size_text(double bytes) {
+  char text[32];
+  if (bytes >= 1e9)
+    std::snprintf(text, sizeof text, "%.3g GB", bytes / 1e9);
+  else
+    std::snprintf(text, sizeof text, "%.3g MB", bytes / 1e6);
+  return text;
+}
+
+void check_disk_space(const overtop::Simulation& sim, const std::string& output, bool overwrite) {
+  const overtop::Case& c = sim.case_spec();
+  const double n = static_cast<double>(sim.particles().size());
+  const double snapshots = std::floor(c.run.end_time / c.run.output_interval) + 2.0;
+  const double rows = c.run.end_time / sim.resolved().series_interval + 2.0;
+  double width = 0.0;
+  for (int w : sim.series().widths) width += w;
+  const double bytes = snapshots * (37.0 * n + 8192.0) + rows * width * 8.0 + 4.0 * n + 262144.0;
+  namespace fs = std::filesystem;
+  const fs::path parent = fs::path(output).parent_path();
+  std::error_code ec;
+  const fs::space_info space = fs::space(parent.empty() ? fs::path(".") : parent, ec);
+  // a missing or unwritable directory, or a pseudo file system (/proc: no size), is the
+  // writer's to report
+  if (ec || space.capacity == 0) return;
+  double available = static_cast<double>(space.available);
+  if (overwrite) {  // the old file's space comes back
+    for (const std::string& old : {output, output + ".partial"}) {
+      const auto size = fs::file_size(old, ec);
+      if (!ec) available += static_cast<double>(size);
+    }
+  }
+  if (bytes > available) {
+    char counts[128];
+    std::snprintf(counts, sizeof counts, "%.0f snapshots of %.0f particles", snapshots, n);
+    throw overtop::OutputError(output + " would need about " + size_text(bytes) + " (" + counts +
+                               "), but only " + size_text(available) + " are free on its disk");
+  }
+}
 
 const char* kUsage = R"(usage: overtop-run CASE.toml [options]
 
@@ -33,6 +101,10 @@ options:
 
 Progress (simulated time, steps/s, ETA) goes to stderr; the result path to stdout.
 Exit status: 0 complete, 1 failed (invalid case, output error, unstable run), 130 interrupted.
+SIGINT or SIGTERM (Ctrl-C) stops the run at the next step: the file keeps every snapshot written
+so far and says complete = 0 (a second Ctrl-C kills the program at once). An unstable run stops
+with the cause, time, step and particles, and a diagnostic snapshot in the file.
+Set OVERTOP_MEMORY_GB to cap the memory a case may need (default: the memory available).
 )";
 
 int fail(const std::string& msg) {
@@ -105,6 +177,7 @@ int main(int argc, char** argv) {
       output = "runs/" + c.name + ".h5";
     }
     overtop::Simulation sim(c);
+    check_disk_space(sim, output, overwrite);
     if (!quiet)
       std::cerr << "overtop-run: " << c.name << ": " << sim.particles().size()
                 << " particles, dp = " << c.dp << " m, h = " << sim.resolved().h
@@ -128,14 +201,19 @@ int main(int argc, char** argv) {
                    r.status.c_str(), r.steps, r.wall_seconds,
                    1e6 * r.wall_seconds / std::max(1.0, double(r.steps) * double(r.n_particles)));
     std::cout << r.output << "\n";
-    return r.complete ? 0 : 130;
+    if (!r.complete) {
+      std::cerr << "overtop-run: interrupted by " << signal_name(g_signal) << ": " << r.status
+                << "; " << r.output << " keeps every snapshot written so far (complete = 0)\n";
+      return 130;
+    }
+    return 0;
   } catch (const overtop::CaseError& e) {
     return fail(std::string("invalid case ") + case_path + ": " + e.what());
   } catch (const overtop::SimulationError& e) {
     std::cerr << "\n";
     return fail(std::string(e.what()) + " (the output file holds a diagnostic snapshot)");
   } catch (const overtop::OutputError& e) {
-    return fail(std::string("output: ") + e.what());
+    exit_now(fail(std::string("output: ") + e.what()));
   } catch (const std::exception& e) {
     return fail(e.what());
   }
