@@ -6,10 +6,15 @@
 
 namespace overtop {
 
-CellList::CellList(double x_min, double x_max, double y_min, double y_max, double cell_size)
-    : x_min_(x_min), y_min_(y_min), size_(cell_size), inv_size_(1.0 / cell_size) {
+CellList::CellList(double x_min, double x_max, double y_min, double y_max, double cell_size,
+                   double skin)
+    : x_min_(x_min),
+      y_min_(y_min),
+      size_(cell_size * (1.0 + skin)),
+      inv_size_(1.0 / (cell_size * (1.0 + skin))) {
   if (!(cell_size > 0.0) || !(x_max > x_min) || !(y_max > y_min))
     throw std::invalid_argument("CellList: empty grid or non-positive cell size");
+  if (!(skin >= 0.0)) throw std::invalid_argument("CellList: negative skin");
   nx_ = std::max(1, static_cast<int>(std::floor((x_max - x_min) * inv_size_)) + 1);
   ny_ = std::max(1, static_cast<int>(std::floor((y_max - y_min) * inv_size_)) + 1);
   start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
@@ -28,6 +33,7 @@ int CellList::cell_y(double py) const {
 const std::vector<std::uint32_t>& CellList::bin(const std::vector<double>& x,
                                                 const std::vector<double>& y) {
   const std::size_t n = x.size(), ncell = start_.size() - 1;
+  ++stamp_;
   cell_of_.resize(n);
   order_.resize(n);
   std::fill(start_.begin(), start_.end(), 0);
@@ -49,6 +55,7 @@ std::vector<std::size_t> CellList::sort_order(const std::vector<double>& x,
 }
 
 void CellList::build_sorted(const std::vector<double>& x, const std::vector<double>& y) {
+  ++stamp_;
   std::fill(start_.begin(), start_.end(), 0);
   for (std::size_t i = 0; i < x.size(); ++i) ++start_[cell_y(y[i]) * nx_ + cell_x(x[i]) + 1];
   for (std::size_t c = 0; c + 1 < start_.size(); ++c) start_[c + 1] += start_[c];

@@ -2,10 +2,13 @@
 // (a gather: each particle writes only its own derivatives, so threads need no atomics).
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "case/case.hpp"
 #include "neighbours/cell_list.hpp"
+#include "neighbours/neighbour_list.hpp"
 #include "particles/particles.hpp"
 #include "physics/terms.hpp"
 
@@ -19,19 +22,47 @@ struct InteractionStats {
 /// The pair interaction of a run, with its kernel, viscosity, density diffusion and wall model
 /// fixed when it is made. `compute` fills P.ax, P.ay (fluid) and P.drho (fluid and, for dynamic
 /// boundaries, wall particles); P.p must already hold the pressures.
+///
+/// The pairs come from a neighbour list (neighbours/neighbour_list.hpp) that compute builds from
+/// the cell list when the cells have been re-binned since its last call, and reuses otherwise
+/// (the symplectic corrector's evaluation) while no particle has moved more than half the skin.
 class Interaction {
  public:
-  using Fn = InteractionStats (*)(Particles&, const CellList&, double, const terms::Constants&);
   Interaction(const Numerics& numerics, double h, const terms::Constants& constants);
-  InteractionStats compute(Particles& P, const CellList& cells) const;
+  InteractionStats compute(Particles& P, const CellList& cells);
   /// A human-readable list of the terms in use (written to the log and the output file).
   const std::string& description() const { return description_; }
+  /// The neighbour list of the last evaluation (for benchmarks and tests).
+  const NeighbourList& neighbours() const { return list_; }
+  /// Lists built and evaluations done so far.
+  std::uint64_t lists_built() const { return lists_built_; }
+  std::uint64_t evaluations() const { return evaluations_; }
+
+  /// Everything an instantiation of the pair loop reads besides the particles.
+  struct Work {
+    const NeighbourList* list;
+    const float* prho2;  // p / rho^2 per particle
+    double h;
+    terms::Constants k;
+  };
+  using Fn = InteractionStats (*)(Particles&, const Work&);
 
  private:
+  void update_list(const Particles& P, const CellList& cells);
+
   Fn fn_;
-  double h_;
+  double h_, support_;
   terms::Constants k_;
   std::string description_;
+  NeighbourList::Pairs pairs_;
+  NeighbourList list_;
+  std::vector<float> prho2_;
+  std::uint64_t list_stamp_ = 0;
+  bool have_list_ = false;
+  int evaluations_since_bin_ = 0;
+  double max_moved_ = 0.0;  // largest displacement seen at a reuse check since the binning, m
+  double drift_ = 0.0;      // displacement bound accumulated over rebuilds since the binning, m
+  std::uint64_t lists_built_ = 0, evaluations_ = 0;
 };
 
 }  // namespace overtop

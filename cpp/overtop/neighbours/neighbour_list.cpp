@@ -1,0 +1,93 @@
+#include "neighbours/neighbour_list.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace overtop {
+
+namespace {
+
+constexpr std::size_t kMinSegment = 512;  // particles; smaller segments cost more than they balance
+constexpr int kSegmentsPerThread = 4;     // for dynamic load balance between threads
+
+}  // namespace
+
+void NeighbourList::build(const CellList& cells, const std::vector<double>& x,
+                          const std::vector<double>& y, const std::vector<std::int8_t>& kind,
+                          double radius, Pairs which, int reach) {
+  n_ = x.size();
+  if (n_ > kIndex) throw std::length_error("NeighbourList: more than 2^31 - 1 particles");
+  radius_ = radius;
+  const std::size_t want = static_cast<std::size_t>(kSegmentsPerThread) * omp_get_max_threads();
+  const std::size_t nseg = std::max<std::size_t>(1, std::min(want, n_ / kMinSegment));
+  seg_.resize(nseg);
+  for (std::size_t s = 0; s < nseg; ++s) {
+    seg_[s].first = n_ * s / nseg;
+    seg_[s].last = n_ * (s + 1) / nseg;
+  }
+  x_ref_.resize(n_);
+  y_ref_.resize(n_);
+  const double r2max = radius * radius;
+  const bool all = which == Pairs::All, rows_only = which == Pairs::FluidRows;
+  const double* px = x.data();
+  const double* py = y.data();
+  const std::int8_t* pk = kind.data();
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::size_t s = 0; s < nseg; ++s) {
+    Segment& g = seg_[s];
+    g.start.resize(g.last - g.first + 1);
+    std::size_t count = 0;
+    for (std::size_t i = g.first; i < g.last; ++i) {
+      x_ref_[i] = px[i], y_ref_[i] = py[i];
+      g.start[i - g.first] = static_cast<std::uint32_t>(count);
+      const double xi = px[i], yi = py[i];
+      const bool fluid_i = pk[i] == 0;
+      if (rows_only && !fluid_i) continue;
+      // Room for every candidate, so the loop below stores without a branch.
+      std::size_t candidates = 0;
+      cells.for_each_range(xi, yi, reach,
+                           [&](std::size_t b, std::size_t e) { candidates += e - b; });
+      if (g.index.size() < count + candidates)
+        g.index.resize(std::max(count + candidates, 2 * g.index.size()));
+      std::uint32_t* out = g.index.data();
+      cells.for_each_range(xi, yi, reach, [&](std::size_t b, std::size_t e) {
+        for (std::size_t j = b; j < e; ++j) {
+          const double dx = xi - px[j], dy = yi - py[j];
+          const bool fluid_j = pk[j] == 0;
+          const bool keep = (dx * dx + dy * dy < r2max) & (j != i) & (all | fluid_i | fluid_j);
+          out[count] = static_cast<std::uint32_t>(j) | (fluid_j ? 0u : kNotFluid);
+          count += keep;
+        }
+      });
+    }
+    g.start[g.last - g.first] = static_cast<std::uint32_t>(count);
+  }
+}
+
+double NeighbourList::max_displacement2(const std::vector<double>& x,
+                                        const std::vector<double>& y) const {
+  double m = 0.0;
+  const std::size_t n = std::min(n_, x.size());
+#pragma omp parallel for schedule(static) reduction(max : m)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = x[i] - x_ref_[i], dy = y[i] - y_ref_[i];
+    m = std::max(m, dx * dx + dy * dy);
+  }
+  return m;
+}
+
+std::size_t NeighbourList::entries() const {
+  std::size_t e = 0;
+  for (const auto& g : seg_) e += g.start.empty() ? 0 : g.start.back();
+  return e;
+}
+
+std::size_t NeighbourList::bytes() const {
+  std::size_t b = (x_ref_.capacity() + y_ref_.capacity()) * sizeof(double);
+  for (const auto& g : seg_) b += (g.start.capacity() + g.index.capacity()) * sizeof(std::uint32_t);
+  return b;
+}
+
+}  // namespace overtop

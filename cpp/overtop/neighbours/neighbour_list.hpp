@@ -1,0 +1,61 @@
+// Neighbour lists built from the cell list (Verlet 1967 lists, with a skin as in molecular
+// dynamics): for each particle, the indices of the particles within a radius, stored once per
+// step so that every evaluation of the step runs a dense loop over true neighbours instead of
+// testing the ~3x more candidates of the 3x3 cells (DESIGN.md section 8).
+//
+// The list is stored in segments of consecutive particles (one buffer each, filled by one thread,
+// reused from step to step: no allocation once warm). A skin (radius = support + skin) keeps the
+// list valid while no particle has moved more than skin / 2 since it was built; the caller checks
+// that (max_displacement2) and rebuilds otherwise.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "neighbours/cell_list.hpp"
+
+namespace overtop {
+
+class NeighbourList {
+ public:
+  /// An entry is a particle index, with kNotFluid set when that particle is not fluid (so the
+  /// pair loop needs no load of its kind): j = entry & kIndex.
+  static constexpr std::uint32_t kNotFluid = 1u << 31;
+  static constexpr std::uint32_t kIndex = kNotFluid - 1;
+
+  /// Which pairs are stored: all (j != i); those with at least one fluid particle (kind[] == 0;
+  /// wall-wall pairs do nothing in any interaction); or only rows of fluid particles (for walls
+  /// that take no part in the sums).
+  enum class Pairs { All, WithFluid, FluidRows };
+
+  /// For every point i, the j != i with |x_i - x_j| < radius, in the order the cell ranges give
+  /// them (rows bottom to top, index order in a row). `reach` is the number of cells searched on
+  /// each side (1 when radius <= the cell side). Remembers the positions for max_displacement2.
+  void build(const CellList& cells, const std::vector<double>& x, const std::vector<double>& y,
+             const std::vector<std::int8_t>& kind, double radius, Pairs which, int reach = 1);
+
+  /// Largest squared distance a point has moved since build (m^2).
+  double max_displacement2(const std::vector<double>& x, const std::vector<double>& y) const;
+
+  struct Segment {
+    std::size_t first = 0, last = 0;   // particles [first, last)
+    std::vector<std::uint32_t> start;  // last - first + 1 offsets into index
+    std::vector<std::uint32_t> index;  // neighbour indices
+  };
+  const std::vector<Segment>& segments() const { return seg_; }
+  std::size_t size() const { return n_; }
+  double radius() const { return radius_; }
+  /// Total stored entries (sum over particles of their neighbour counts).
+  std::size_t entries() const;
+  /// Bytes held (capacity of the buffers), for the memory budget.
+  std::size_t bytes() const;
+
+ private:
+  std::vector<Segment> seg_;
+  std::vector<double> x_ref_, y_ref_;
+  std::size_t n_ = 0;
+  double radius_ = 0.0;
+};
+
+}  // namespace overtop
