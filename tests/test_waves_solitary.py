@@ -94,11 +94,6 @@ def test_initial_condition_fields(tmp_path: Path) -> None:
     assert np.all(top < surface) and np.all(top > surface - dp)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="engine: geometry::fill_fluid rounds the raised surface d + eta(x) to whole lattice "
-    "rows, so the wave's volume falls short by about dp/(4H) (docs/waves.md, known problems)",
-)
 @pytest.mark.parametrize("name", ["solitary_flat_eps01.toml", "solitary_flat_eps03.toml"])
 def test_initial_wave_volume(name: str) -> None:
     """The particles added to the still water hold the wave's volume over the flume,
@@ -136,18 +131,13 @@ def crest_speed_and_decay(run: overtop.Run, case: dict) -> dict[str, float]:
     }
 
 
-FILL_ROUNDS_ROWS = pytest.mark.xfail(
-    strict=True,
-    reason="engine: geometry::fill_fluid rounds d + eta(x) to whole lattice rows; at H/dp = 1.6 "
-    "the staircase breaks into several crests (celerity +19 %; docs/waves.md, known problems)",
-)
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize(
     "name",
     [
-        pytest.param("solitary_flat_eps01.toml", marks=FILL_ROUNDS_ROWS),
+        "solitary_flat_eps01.toml",
         "solitary_flat_eps03.toml",
     ],
 )
@@ -355,11 +345,6 @@ def test_paddle_stroke_larger_than_the_domain_in_front() -> None:
         overtop.describe(case)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="engine: Simulation::build_scene checks the stroke against domain.x only, not against "
-    "the wall or the fluid in front of the paddle (docs/waves.md, known problems)",
-)
 def test_paddle_stroke_larger_than_the_flume_in_front() -> None:
     """The end wall 0.1 m in front of the paddle, the stroke 0.213 m: the paddle would run into
     it."""

@@ -15,7 +15,8 @@ from typing import Any
 
 G = 9.81  # m/s2
 
-#: Resolution presets: dp = min(d / per_depth, H / per_height). Expected error and time per
+#: Resolution presets: dp = min(d / per_depth, H / per_height), rounded down to a whole number
+#: of rows over the depth. Expected error and time per
 #: preset are measured in benchmarks/speed_accuracy (see docs/validation.md).
 RESOLUTIONS: dict[str, tuple[float, float]] = {
     "coarse": (12.0, 3.0),
@@ -47,7 +48,8 @@ def resolution_dp(resolution: str | float, depth: float, height: float) -> float
                 " or give dp in m"
             )
         per_depth, per_height = RESOLUTIONS[resolution]
-        return min(depth / per_depth, height / per_height)
+        # a whole number of rows over the depth, so the still water is filled exactly to d
+        return depth / math.ceil(depth / min(depth / per_depth, height / per_height) - 1e-9)
     if not resolution > 0:
         raise ValueError(f"resolution: dp must be > 0 m, got {resolution!r}")
     return float(resolution)

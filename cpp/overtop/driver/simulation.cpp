@@ -158,9 +158,18 @@ void Simulation::build_scene() {
     double x_front = -std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < P_.size(); ++i)
       if (P_.kind[i] == kMoving) x_front = std::max(x_front, P_.x[i]);
-    if (x_front + paddle_wave_->stroke() > c.x_max)
+    // The stroke must fit in front of the paddle: before the domain's end and before any fixed
+    // wall standing in the water column (beds below it do not count).
+    double x_block = c.x_max;
+    const double y_bed = res_.swl - res_.wave_depth;
+    for (std::size_t i = 0; i < P_.size(); ++i)
+      if (P_.kind[i] == static_cast<std::int8_t>(Kind::Boundary) && P_.x[i] > x_front &&
+          P_.y[i] > y_bed + dp && P_.y[i] < res_.swl)
+        x_block = std::min(x_block, P_.x[i] - 2.0 * dp);
+    if (x_front + paddle_wave_->stroke() > x_block)
       throw CaseError("wave.height", "the paddle stroke " + fmt(paddle_wave_->stroke()) +
-                                         " m does not fit in the domain in front of the paddle");
+                                         " m does not fit in front of the paddle (free length " +
+                                         fmt(x_block - x_front) + " m)");
   }
 
   // Neighbour grid over the domain with a margin; brute force is one cell holding everything.
@@ -222,8 +231,9 @@ std::string Simulation::physics_description() const {
 }
 
 void Simulation::sort_and_bin() {
-  // Counting sort by cell; the bin's cell ranges describe the reordered particles.
-  P_.permute_state(cells_->bin(P_.x, P_.y), permute_scratch_);
+  // Counting sort by cell, cells numbered along the domain's shorter side (a neighbour-list
+  // segment then looks ahead less far); the bin's cell ranges describe the reordered particles.
+  P_.permute_state(cells_->bin(P_.x, P_.y, CellList::Order::ShortLines), permute_scratch_);
 }
 
 void Simulation::equation_of_state() {

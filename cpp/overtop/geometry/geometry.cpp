@@ -162,23 +162,49 @@ FluidPoints fill_fluid(const Case& c, double dp,
     const long long i1 = static_cast<long long>(std::ceil(x1 / dp - 0.5));
     const long long j0 = static_cast<long long>(std::floor(y0 / dp - 0.5));
     const long long j1 = static_cast<long long>(std::ceil(y1 / dp - 0.5));
+    auto inside_domain = [&](const Vec2& p) {
+      return p.x() >= c.x_min && p.x() <= c.x_max && p.y() >= c.y_min && p.y() <= c.y_max;
+    };
+    auto add = [&](const Vec2& p, long long key, double surface) {
+      if (!taken.insert(key).second) return;
+      out.pos.push_back(p);
+      out.surface.push_back(surface);
+    };
+    double carry = 0.0;  // rows owed to the next column (Level regions)
     for (long long i = i0; i <= i1; ++i) {
       const double px = (static_cast<double>(i) + 0.5) * dp;
-      double surface = y1;
-      if (r.kind == FluidRegionSpec::Kind::Level) {
-        if (px < x0 || px > x1) continue;
-        surface = r.level + surface_offset(px);
+      if (r.kind == FluidRegionSpec::Kind::Polygon) {
+        for (long long j = j0; j <= j1; ++j) {
+          const Vec2 p(px, (static_cast<double>(j) + 0.5) * dp);
+          if (point_in_polygon(p, r.polygon) && inside_domain(p) &&
+              in_fluid_side(p, c.walls, clearance))
+            add(p, i * 1000003LL + j, y1);
+        }
+        continue;
       }
-      for (long long j = j0; j <= j1; ++j) {
+      if (px < x0 || px > x1) continue;
+      // A column under a surface `top` (still level + wave): from its lowest lattice point in
+      // the fluid, n points spaced (top - y_low) / (n - 1/2), the top one half a spacing below
+      // the surface. n is rounded with the remainder carried to the next column, so a wave keeps
+      // its volume and its low tails; with no wave and a whole number of rows the column is the
+      // plain lattice.
+      const double top = r.level + surface_offset(px);
+      long long j = j0;
+      for (; j <= j1; ++j) {
         const Vec2 p(px, (static_cast<double>(j) + 0.5) * dp);
-        if (r.kind == FluidRegionSpec::Kind::Level ? p.y() >= surface
-                                                   : !point_in_polygon(p, r.polygon))
-          continue;
-        if (p.x() < c.x_min || p.x() > c.x_max || p.y() < c.y_min || p.y() > c.y_max) continue;
-        if (!in_fluid_side(p, c.walls, clearance)) continue;
-        if (!taken.insert(i * 1000003LL + j).second) continue;
-        out.pos.push_back(p);
-        out.surface.push_back(surface);
+        if (p.y() >= top) break;
+        if (inside_domain(p) && in_fluid_side(p, c.walls, clearance)) break;
+      }
+      const double y_low = (static_cast<double>(j) + 0.5) * dp;
+      if (j > j1 || y_low >= top) continue;
+      const double rows = (top - y_low) / dp + 0.5 + carry;
+      const double n = std::max(1.0, std::round(rows));
+      carry = rows - n;
+      const double spacing = n > 1.0 ? (top - y_low) / (n - 0.5) : dp;
+      for (int k = 0; k < static_cast<int>(n); ++k) {
+        const Vec2 p(px, y_low + k * spacing);
+        if (inside_domain(p) && in_fluid_side(p, c.walls, clearance))
+          add(p, i * 1000003LL + j + k, top);
       }
     }
   }

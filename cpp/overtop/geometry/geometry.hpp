@@ -36,7 +36,10 @@ struct FluidPoints {
 };
 
 /// Fills the fluid regions on the lattice x = (i + 1/2) dp, y = (j + 1/2) dp. `surface_offset`
-/// raises the still-water level of Level regions locally (a wave initialised in the domain).
+/// raises the still-water level of Level regions locally (a wave initialised in the domain):
+/// each column is stretched to end half a spacing below its surface, with its number of points
+/// rounded and the remainder carried to the next column (the wave keeps its volume). With no
+/// wave and a whole number of rows over the depth, the columns are the plain lattice.
 FluidPoints fill_fluid(const Case& c, double dp,
                        const std::function<double(double)>& surface_offset);
 

@@ -14,12 +14,15 @@ double surface_at(const Particles& P, KernelType kernel, double h, double mass, 
                   double dp) {
   return kernels::with_kernel(kernel, h, [&](auto K) {
     const double reach = K.support_radius;
-    // Particles within one support of the line: fluid, and walls (so the bed counts as
-    // "not air" and the kernel is not truncated next to it).
+    // Particles within one support of the line: fluid, and the bed's wall particles (so the
+    // bed counts as "not air" and the kernel is not truncated next to it).
     std::vector<std::size_t> near;
     double y_low = std::numeric_limits<double>::infinity(), y_high = -y_low;
     for (std::size_t j = 0; j < P.size(); ++j) {
       if (std::fabs(P.x[j] - x_g) >= reach) continue;
+      // Walls count only where they face up (a bed, a slope): a side wall rising above the
+      // water would otherwise read as water next to it.
+      if (!P.is_fluid(j) && P.ny[j] <= 0.5f) continue;
       near.push_back(j);
       if (P.is_fluid(j)) y_low = std::min(y_low, P.y[j]), y_high = std::max(y_high, P.y[j]);
     }

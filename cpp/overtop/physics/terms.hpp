@@ -41,8 +41,12 @@ struct Constants {
 
 /// Artificial viscosity, Monaghan (1992): Pi_ij = -alpha c0 mu_ij / rho_bar for dv.dx < 0,
 /// mu_ij = h dv.dx / (r^2 + eta2);  d v_i/dt += -m Pi_ij grad_i W.
+/// Between fluid and wall particles it is not applied (free slip): it is a numerical
+/// stabiliser of the fluid, worth nu ~ alpha h c0 / 8 (about 1000 times water's viscosity at
+/// dp = 1 cm), and as a wall friction it would brake a thin swash film within a second.
 struct ArtificialViscosity {
-  static constexpr const char* name = "artificial (Monaghan 1992)";
+  static constexpr const char* name = "artificial (Monaghan 1992), free-slip at walls";
+  static void apply_wall(const Pair&, const Constants&, float&, float&) {}
   static void apply(const Pair& q, const Constants& k, float& ax, float& ay) {
     const float vr = q.dvx * q.dx + q.dvy * q.dy;
     if (vr >= 0.0f) return;
@@ -56,7 +60,10 @@ struct ArtificialViscosity {
 /// Laminar viscosity, Lo & Shao (2002):
 ///   d v_i/dt += m 4 nu (dx . grad_i W) / ((rho_i + rho_j)(r^2 + eta2)) dv.
 struct LaminarViscosity {
-  static constexpr const char* name = "laminar (Lo & Shao 2002)";
+  static constexpr const char* name = "laminar (Lo & Shao 2002), also at walls";
+  static void apply_wall(const Pair& q, const Constants& k, float& ax, float& ay) {
+    apply(q, k, ax, ay);
+  }
   static void apply(const Pair& q, const Constants& k, float& ax, float& ay) {
     const float c = k.m * 4.0f * k.nu * (q.F * q.r2) / ((q.rho_i + q.rho_j) * (q.r2 + k.eta2));
     ax += c * q.dvx;
