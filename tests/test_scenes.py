@@ -1,0 +1,81 @@
+"""The plane-beach template and the Baldock et al. (2012) campaign built from it."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import overtop
+import pytest
+from overtop.scenes import resolution_dp, solitary_beach, solitary_geometry
+from overtop.validation import build_cases, load_rows, summarise, write_outputs
+from overtop.validation.baldock2012 import TAN_BETA
+
+
+def test_every_laboratory_row_gives_a_valid_scene() -> None:
+    """Every row of both tables (Baldock et al. 2012, shipped in overtop/data) builds a case the
+    engine accepts, at every preset, with the crest (when truncated) at freeboard Z."""
+    for kind in ("runup", "overtopping"):
+        rows = load_rows(kind)
+        assert len(rows) == (11 if kind == "runup" else 10)
+        for res in ("coarse", "medium", "fine"):
+            for row, case in zip(rows, build_cases(rows, res), strict=True):
+                assert overtop.validate(case) == case["case"]["name"]
+                if kind == "overtopping":
+                    x_c = case["measure"]["overtopping"]["x"]
+                    assert x_c * TAN_BETA == pytest.approx(row.d + row.Z, rel=1e-5)
+
+
+def test_scene_sizes_follow_the_wave() -> None:
+    d, H = 0.26, 0.083
+    geo = solitary_geometry(d, H, TAN_BETA)
+    k = math.sqrt(3 * H / (4 * d**2 * (d + H)))
+    # the front is at 2 % of H at the toe, the back at 2 % at the end wall
+    assert H / math.cosh(k * geo.crest_x) ** 2 == pytest.approx(0.02 * H, rel=1e-9)
+    assert geo.x_start == pytest.approx(2 * geo.crest_x)
+    info = overtop.describe(solitary_beach(depth=d, height=H, tan_beta=TAN_BETA,
+                                           resolution="coarse"))
+    assert info["wave_depth"] == pytest.approx(d)
+
+
+def test_resolution_presets_give_whole_rows() -> None:
+    for d, H in [(0.21, 0.029), (0.26, 0.155)]:
+        for preset in ("coarse", "medium", "fine"):
+            dp = resolution_dp(preset, d, H)
+            assert d / dp == pytest.approx(round(d / dp), abs=1e-6)
+    with pytest.raises(ValueError, match="resolution"):
+        resolution_dp("ultra", 0.2, 0.05)
+    with pytest.raises(ValueError, match="height"):
+        solitary_beach(depth=0.1, height=0.08, tan_beta=0.1)
+
+
+def test_outputs_from_records(tmp_path: Path) -> None:
+    rows = load_rows("runup")[:2]
+    records = [
+        {"kind": r.kind, "d": r.d, "H": r.H, "Z": None, "lab": r.lab, "earlier_sph": r.earlier_sph,
+         "sph": r.lab * f, "error_pct": 100 * (f - 1), "dp": 0.01, "n_particles": 100,
+         "earlier_error_pct": 100 * (r.earlier_sph - r.lab) / r.lab, "wall_time_s": 1.0}
+        for r, f in zip(rows, (1.02, 0.96), strict=True)
+    ]
+    s = summarise(records, "runup")
+    assert s["mean_abs_error_pct"] == pytest.approx(3.0)
+    assert s["max_abs_error_pct"] == pytest.approx(4.0)
+    assert s["bias_pct"] == pytest.approx(-1.0)
+    paths = write_outputs(records, tmp_path)
+    assert {p.name for p in paths} == {"baldock2012_table.csv", "baldock2012_summary.md",
+                                       "baldock2012_runup.png"}
+    summary = (tmp_path / "baldock2012_summary.md").read_text()
+    assert "| overtop | 3.0 % | 4.0 % | -1.0 % |" in summary
+
+
+@pytest.mark.slow
+def test_validation_command_end_to_end(tmp_path: Path) -> None:
+    """One overtopping row at a very coarse spacing, through the CLI's code path."""
+    from overtop.validation import run_validation
+
+    records = run_validation(["overtopping"], 0.03, tmp_path, rows=[4], threads=1)
+    assert len(records) == 1 and "error_pct" in records[0]
+    assert np.isfinite(records[0]["V_L_per_m"]) and records[0]["V_L_per_m"] > 0
+    again = run_validation(["overtopping"], 0.03, tmp_path, rows=[4], threads=1)
+    assert again == records  # resumed from disk, not recomputed
