@@ -21,7 +21,7 @@ import re
 import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, TypeVar
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -345,6 +345,48 @@ def _fmt(x: float) -> str:
     return f"{x:.4g}"
 
 
+ResultT = TypeVar("ResultT", bound=Result)
+
+
+def make_result(
+    cls: type[ResultT],
+    report: ValidityReport,
+    method: str,
+    coefficients: str,
+    quantity: str,
+    unit: str,
+    value: ArrayLike,
+    groups: Mapping[str, ArrayLike],
+    branch: NDArray[np.str_],
+    provenance: str,
+    citation: str,
+    notes: tuple[str, ...] = (),
+    extras: Mapping[str, FloatOrArray] | None = None,
+    *,
+    stacklevel: int = 4,
+) -> ResultT:
+    """Build a :class:`Result` of type ``cls`` the way every method does.
+
+    ``value``, ``groups`` and ``branch`` go through :func:`finish`, :func:`finish_groups` and
+    :func:`finish_branch`; ``report`` is emitted (warnings at ``stacklevel`` counted from inside
+    :meth:`ValidityReport.emit`; 4, the default, is the caller of the method calling this).
+    """
+    return cls(
+        method=method,
+        coefficients=coefficients,
+        quantity=quantity,
+        unit=unit,
+        value=finish(value),
+        groups=finish_groups(groups),
+        branch=finish_branch(branch),
+        validity=report.emit(stacklevel=stacklevel),
+        provenance=provenance,
+        citation=citation,
+        notes=notes,
+        extras={} if extras is None else extras,
+    )
+
+
 # --------------------------------------------------------------------------------------------
 # Slopes
 # --------------------------------------------------------------------------------------------
@@ -627,16 +669,7 @@ def taw_type_runup(
     report.outside("cot_alpha", a["cot_alpha"], 1.0, 7.0)
     branch = labels(ratio.shape, "breaking")
     branch[at_max] = "maximum"
-    return RunupResult(
-        method=method,
-        coefficients=coefficients,
-        quantity="Ru2%",
-        unit="m",
-        value=finish(ratio * a["Hm0"]),
-        groups=finish_groups({"Ru2%/Hm0": ratio, "xi": xi, "gamma_f_surging": gfs}),
-        branch=finish_branch(branch),
-        validity=report.emit(stacklevel=4),
-        provenance=provenance,
-        citation=citation,
-        notes=notes,
-    )
+    return make_result(
+        RunupResult, report, method, coefficients, "Ru2%", "m", ratio * a["Hm0"],
+        groups={"Ru2%/Hm0": ratio, "xi": xi, "gamma_f_surging": gfs}, branch=branch,
+        provenance=provenance, citation=citation, notes=notes, stacklevel=5)

@@ -12,7 +12,7 @@ toolbox, a USACE-derived script, the ``breakwater`` package and continuity check
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Literal
 
 import numpy as np
@@ -30,11 +30,9 @@ from .common import (
     check_positive,
     deep_water_wavelength,
     dimensionless_discharge_scale,
-    finish,
-    finish_branch,
-    finish_groups,
     iribarren,
     labels,
+    make_result,
     resolve_set,
     taw_type_runup,
     wave_steepness,
@@ -122,10 +120,10 @@ EUROTOP2018_DESIGN = EurOtop2018Coefficients(
 )
 #: As :data:`EUROTOP2018_DESIGN` but with the run-up maximum 1.07·(4.3 − 1.5/√ξ) used by the
 #: Deltares toolbox, citing the Nov-2019 errata (not read; Flag 4).
-EUROTOP2018_DESIGN_ERRATA2019 = EurOtop2018Coefficients(
-    name="EurOtop2018-design-errata2019", a_b=0.026, c_b=2.5, a_n=0.1035, c_n=1.35,
+EUROTOP2018_DESIGN_ERRATA2019 = replace(
+    EUROTOP2018_DESIGN,
+    name="EurOtop2018-design-errata2019",
     runup=RunupLaw(a=1.75, pref=1.07, c0=4.3, c1=1.5, sqrt_gamma_b=False),
-    vertical=_VERTICAL_DESIGN,
     provenance="[V] EurOtop (2018) design; run-up maximum 4.3 form as in the Deltares toolbox "
     "(Flag 4, errata not read)",
     notes=_DESIGN_NOTES + ("Flag 4: run-up maximum 1.07*(4.3 - 1.5/sqrt(xi)) per the Deltares "
@@ -222,20 +220,11 @@ def eurotop2018(
     report.outside("xi_m-1,0", xi[~steep], None, 5.0,
                    what="the range of 5.10/5.11 (very shallow foreshores not implemented)")
     report.when(steep & (gv != 1), "gamma_v is not part of the steep-slope formula 5.18")
-    return OvertoppingResult(
-        method=METHOD,
-        coefficients=coef.name,
-        quantity="q",
-        unit="m3/s/m",
-        value=finish(q),
-        groups=finish_groups({"Q": big_q, "Q_b": q_b, "Q_max": q_max, "xi": xi, "s": s,
-                              "Rc/Hm0": x}),
-        branch=finish_branch(branch),
-        validity=report.emit(),
-        provenance=coef.provenance,
-        citation=CITATION,
-        notes=coef.notes,
-    )
+    return make_result(
+        OvertoppingResult, report, METHOD, coef.name, "q", "m3/s/m", q,
+        groups={"Q": big_q, "Q_b": q_b, "Q_max": q_max, "xi": xi, "s": s,
+                "Rc/Hm0": x},
+        branch=branch, provenance=coef.provenance, citation=CITATION, notes=coef.notes)
 
 
 def eurotop2018_steep_slope(
@@ -261,18 +250,12 @@ def eurotop2018_steep_slope(
     a_st, b_st = steep_slope_coefficients(a["cot_alpha"])
     big_q = a_st * _power_exp(1.0, b_st * a["Rc"] / (a["Hm0"] * a["gamma_f"] * a["gamma_beta"]),
                               1.3)
-    return OvertoppingResult(
-        method=METHOD,
-        coefficients="EurOtop2018-mean",
-        quantity="q",
-        unit="m3/s/m",
-        value=finish(big_q * dimensionless_discharge_scale(a["Hm0"])),
-        groups=finish_groups({"Q": big_q, "a": a_st, "b": b_st, "Rc/Hm0": a["Rc"] / a["Hm0"]}),
-        branch=finish_branch(labels(big_q.shape, "steep slope (5.18)")),
-        validity=report.emit(),
-        provenance="[V] EurOtop (2018) eq. 5.18",
-        citation=CITATION,
-    )
+    return make_result(
+        OvertoppingResult, report, METHOD, "EurOtop2018-mean", "q", "m3/s/m",
+        big_q * dimensionless_discharge_scale(a["Hm0"]),
+        groups={"Q": big_q, "a": a_st, "b": b_st, "Rc/Hm0": a["Rc"] / a["Hm0"]},
+        branch=labels(big_q.shape, "steep slope (5.18)"), provenance="[V] EurOtop (2018) eq. 5.18",
+        citation=CITATION)
 
 
 def eurotop2018_runup(
@@ -372,16 +355,8 @@ def eurotop2018_vertical(
     if h is not None:
         groups.update({"h/Hm0": d / Hm, "h^2/(Hm0*L)": crit})
     notes = ("h not given: no foreshore influence assumed (7.1).",) if h is None else ()
-    return OvertoppingResult(
-        method=f"{METHOD} vertical wall",
-        coefficients=coef.name,
-        quantity="q",
-        unit="m3/s/m",
-        value=finish(big_q * dimensionless_discharge_scale(Hm)),
-        groups=finish_groups(groups),
-        branch=finish_branch(branch),
-        validity=report.emit(),
-        provenance="[V] EurOtop (2018) ch. 7 plain vertical walls",
-        citation=CITATION,
-        notes=notes + tuple(n for n in coef.notes if n.startswith("Design sets")),
-    )
+    return make_result(
+        OvertoppingResult, report, f"{METHOD} vertical wall", coef.name, "q", "m3/s/m",
+        big_q * dimensionless_discharge_scale(Hm), groups=groups, branch=branch,
+        provenance="[V] EurOtop (2018) ch. 7 plain vertical walls", citation=CITATION,
+        notes=notes + tuple(n for n in coef.notes if n.startswith("Design sets")))

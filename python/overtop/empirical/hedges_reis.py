@@ -28,10 +28,9 @@ from .common import (
     check_positive,
     dimensionless_discharge_scale,
     finish,
-    finish_branch,
-    finish_groups,
     iribarren,
     labels,
+    make_result,
 )
 
 METHOD = "Hedges & Reis (1998)"
@@ -160,17 +159,8 @@ def hedges_reis1998(
     branch = labels(q.shape, "overtopping")
     branch[~over] = "none: Rc >= R_max"
     groups.update({"Q*": q_star, "R*": r_star, "C": a["C"]})
-    return OvertoppingResult(
-        method=METHOD,
-        coefficients=coefficients.name,
-        quantity="q",
-        unit="m3/s/m",
-        value=finish(q),
-        groups=finish_groups(groups),
-        branch=finish_branch(branch),
-        validity=report.emit(),
-        provenance=coefficients.provenance,
-        citation=CITATION,
+    return make_result(
+        OvertoppingResult, report, METHOD, coefficients.name, "q", "m3/s/m", q, groups=groups,
+        branch=branch, provenance=coefficients.provenance, citation=CITATION,
         notes=("Flag 7: A, B and C(xi) not verified against Hedges & Reis (1998).",),
-        extras={"R_max": finish(r_max)},
-    )
+        extras={"R_max": finish(r_max)})

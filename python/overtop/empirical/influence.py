@@ -14,6 +14,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .common import (
+    FloatArray,
     FloatOrArray,
     broadcast,
     check_angle_deg,
@@ -71,6 +72,18 @@ def gamma_h_vdmj1995(h: ArrayLike, Hs: ArrayLike) -> FloatOrArray:
     return finish(np.where(ratio < 4.0, 1.0 - 0.03 * (4.0 - ratio) ** 2, 1.0))
 
 
+def _check_berm(a: dict[str, FloatArray], *heights: str) -> None:
+    """Berm input checks: B >= 0, L_berm > 0, dh finite, each of ``heights`` > 0 (all m), then
+    B <= L_berm."""
+    check_nonnegative("B", a["B"], "m")
+    check_positive("L_berm", a["L_berm"], "m")
+    check_finite("dh", a["dh"], "m")
+    for name in heights:
+        check_positive(name, a[name], "m")
+    if np.any(a["B"] > a["L_berm"]):
+        raise ValueError("B (berm width) cannot exceed L_berm (the length that contains it)")
+
+
 def gamma_b_vdmj1995(
     B: ArrayLike, L_berm: ArrayLike, dh: ArrayLike, Hs: ArrayLike
 ) -> FloatOrArray:
@@ -82,12 +95,7 @@ def gamma_b_vdmj1995(
     [M]: TAW (2002) replaced rdh with a cosine form, see :func:`gamma_b_taw2002`.
     """
     a = broadcast(B=B, L_berm=L_berm, dh=dh, Hs=Hs)
-    check_nonnegative("B", a["B"], "m")
-    check_positive("L_berm", a["L_berm"], "m")
-    check_finite("dh", a["dh"], "m")
-    check_positive("Hs", a["Hs"], "m")
-    if np.any(a["B"] > a["L_berm"]):
-        raise ValueError("B (berm width) cannot exceed L_berm (the length that contains it)")
+    _check_berm(a, "Hs")
     rdh = np.minimum(0.5 * (a["dh"] / a["Hs"]) ** 2, 1.0)
     return finish(np.clip(1.0 - a["B"] / a["L_berm"] * (1.0 - rdh), 0.6, 1.0))
 
@@ -104,13 +112,7 @@ def gamma_b_taw2002(
     ``z2`` the 2 % run-up on the unbermed slope (m). [V structure, TAW 2002].
     """
     a = broadcast(B=B, L_berm=L_berm, dh=dh, Hm0=Hm0, z2=z2)
-    check_nonnegative("B", a["B"], "m")
-    check_positive("L_berm", a["L_berm"], "m")
-    check_finite("dh", a["dh"], "m")
-    check_positive("Hm0", a["Hm0"], "m")
-    check_positive("z2", a["z2"], "m")
-    if np.any(a["B"] > a["L_berm"]):
-        raise ValueError("B (berm width) cannot exceed L_berm (the length that contains it)")
+    _check_berm(a, "Hm0", "z2")
     x = np.where(a["dh"] >= 0, 2.0 * a["Hm0"], a["z2"])
     ratio = np.abs(a["dh"]) / x
     rdh = np.where(ratio >= 1.0, 1.0, 0.5 - 0.5 * np.cos(np.pi * np.minimum(ratio, 1.0)))

@@ -20,14 +20,10 @@ from .common import (
     OvertoppingResult,
     ValidityReport,
     broadcast,
-    check_cot,
     check_factor,
-    check_finite,
-    check_positive,
-    finish,
-    finish_branch,
-    finish_groups,
+    check_inputs,
     labels,
+    make_result,
     resolve_set,
     wave_steepness,
 )
@@ -148,10 +144,7 @@ def owen1980(
     """
     coef: OwenCoefficients = resolve_set(coefficients, OWEN_SETS, "Owen")
     a = broadcast(Hs=Hs, Tm=Tm, Rc=Rc, cot_alpha=cot_alpha, r=r)
-    check_positive("Hs", a["Hs"], "m")
-    check_positive("Tm", a["Tm"], "s")
-    check_finite("Rc", a["Rc"], "m")
-    check_cot("cot_alpha", a["cot_alpha"])
+    check_inputs(a, heights=("Hs",), periods=("Tm",), levels=("Rc",), slopes=("cot_alpha",))
     report = ValidityReport(f"{METHOD} [{coef.name}]")
     check_factor("r", a["r"], report, lo=0.5)
 
@@ -168,19 +161,11 @@ def owen1980(
     on_row = np.isin(a["cot_alpha"], coef.cot_alpha)
     branch = labels(q.shape, "interpolated")
     branch[on_row] = "table"
-    return OvertoppingResult(
-        method=METHOD,
-        coefficients=coef.name,
-        quantity="q",
-        unit="m3/s/m",
-        value=finish(q),
-        groups=finish_groups({"Q*": q_star, "R*": r_star, "s_m": s_m, "A": A, "B": B}),
-        branch=finish_branch(branch),
-        validity=report.emit(),
-        provenance=coef.provenance,
-        citation=coef.citation,
+    return make_result(
+        OvertoppingResult, report, METHOD, coef.name, "q", "m3/s/m", q,
+        groups={"Q*": q_star, "R*": r_star, "s_m": s_m, "A": A, "B": B}, branch=branch,
+        provenance=coef.provenance, citation=coef.citation,
         notes=(
             "Flag 1: Owen1980 and Besley1999 are different refits of the same data; "
             "never mix them.",
-        ),
-    )
+        ))

@@ -14,6 +14,7 @@ import math
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from functools import partial
 from typing import Any
 
 from .common import Result, ValidityWarning, format_slope, iribarren
@@ -41,6 +42,7 @@ from .taw_eurotop2007 import (
 from .vandermeer_janssen import (
     VDMJ1995_DESIGN,
     VDMJ1995_MEAN,
+    VdMJCoefficients,
     vandermeer_janssen1995,
     vandermeer_janssen1995_runup,
 )
@@ -138,6 +140,17 @@ def _row(kind: str, method: str, coefficients: str, unit: str,
 
 def _missing(kind: str, method: str, coefficients: str, unit: str, reason: str) -> Row:
     return Row(kind, method, coefficients, None, unit, reason=reason)
+
+
+def _vdmj_rows(kind: str, unit: str, no_tp: bool, notes: tuple[str, ...],
+               evaluate: Callable[[VdMJCoefficients], Result]) -> list[Row]:
+    """Rows of both Van der Meer & Janssen (1995) sets; ``evaluate(set)`` runs the method."""
+    method = "Van der Meer & Janssen (1995)"
+    if no_tp:
+        return [_missing(kind, method, vs.name, unit, "needs Tp (give --Tp)")
+                for vs in (VDMJ1995_MEAN, VDMJ1995_DESIGN)]
+    return [_row(kind, method, vs.name, unit, partial(evaluate, vs), notes=notes)
+            for vs in (VDMJ1995_MEAN, VDMJ1995_DESIGN)]
 
 
 def predict_all(
@@ -272,16 +285,10 @@ def _sloping_overtopping(Hm0: float, Tm10: float, Rc: float, cot: float, tp: flo
                              lambda cs=cs: owen1980(Hm0, tm, Rc, cot, r=gf, coefficients=cs),
                              notes=tm_note + hs_note))
     gamma_h = 1.0 if h is None else float(gamma_h_vdmj1995(h, Hm0))
-    for vs in (VDMJ1995_MEAN, VDMJ1995_DESIGN):
-        if tp is None:
-            rows.append(_missing("overtopping", "Van der Meer & Janssen (1995)", vs.name, q,
-                                 "needs Tp (give --Tp)"))
-        else:
-            rows.append(_row("overtopping", "Van der Meer & Janssen (1995)", vs.name, q,
-                             lambda vs=vs: vandermeer_janssen1995(
-                                 Hm0, tp, Rc, cot, gamma_b=gb, gamma_h=gamma_h, gamma_f=gf,
-                                 gamma_beta=gbeta, coefficients=vs),
-                             notes=tp_note + hs_note))
+    rows += _vdmj_rows("overtopping", q, tp is None, tp_note + hs_note,
+                       lambda vs: vandermeer_janssen1995(
+                           Hm0, tp, Rc, cot, gamma_b=gb, gamma_h=gamma_h, gamma_f=gf,
+                           gamma_beta=gbeta, coefficients=vs))
     if tp is None:
         rows.append(_missing("overtopping", "Hedges & Reis (1998)", HR_OWEC_SCRIPT.name, q,
                              "needs Tp (give --Tp)"))
@@ -330,16 +337,10 @@ def _sloping_runup(Hm0: float, Tm10: float, cot: float, tp: float | None, h: flo
     rows: list[Row] = []
     m = "m"
     gamma_h = 1.0 if h is None else float(gamma_h_vdmj1995(h, Hm0))
-    for vs in (VDMJ1995_MEAN, VDMJ1995_DESIGN):
-        if tp is None:
-            rows.append(_missing("runup", "Van der Meer & Janssen (1995)", vs.name, m,
-                                 "needs Tp (give --Tp)"))
-        else:
-            rows.append(_row("runup", "Van der Meer & Janssen (1995)", vs.name, m,
-                             lambda vs=vs: vandermeer_janssen1995_runup(
-                                 Hm0, tp, cot, gamma_b=gb, gamma_h=gamma_h, gamma_f=gf,
-                                 gamma_beta=gbeta, coefficients=vs),
-                             notes=tp_note + hs_note))
+    rows += _vdmj_rows("runup", m, tp is None, tp_note + hs_note,
+                       lambda vs: vandermeer_janssen1995_runup(
+                           Hm0, tp, cot, gamma_b=gb, gamma_h=gamma_h, gamma_f=gf,
+                           gamma_beta=gbeta, coefficients=vs))
     for ts in (TAW2002_MEAN, TAW2002_DESIGN):
         rows.append(_row("runup", "TAW (2002)", ts.name, m,
                          lambda ts=ts: taw2002_runup(Hm0, Tm10, cot, gamma_b=gb, gamma_f=gf,

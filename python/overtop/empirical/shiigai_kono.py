@@ -31,9 +31,8 @@ from .common import (
     check_inputs,
     check_positive,
     finish,
-    finish_branch,
-    finish_groups,
     labels,
+    make_result,
 )
 
 METHOD = "Shiigai & Kono (1970)"
@@ -171,19 +170,11 @@ def shiigai_kono1970(
     branch = labels(q.shape, "overtopping")
     branch[r >= 1.0] = "none: Rc >= z_m"
     hist = history if isinstance(history, str) else "user function"
-    return OvertoppingResult(
-        method=METHOD,
-        coefficients=coef.name,
-        quantity="q",
-        unit="m3/s/m",
-        value=finish(q),
-        groups=finish_groups({"Rc/z_m": r,
-                              "V*": V / (coef.m * np.sqrt(2 * G) * z_m**1.5 * a["T"])}),
-        branch=finish_branch(branch),
-        validity=report.emit(),
-        provenance=coef.provenance,
-        citation=CITATION,
+    return make_result(
+        OvertoppingResult, report, METHOD, coef.name, "q", "m3/s/m", q,
+        groups={"Rc/z_m": r,
+                "V*": V / (coef.m * np.sqrt(2 * G) * z_m**1.5 * a["T"])},
+        branch=branch, provenance=coef.provenance, citation=CITATION,
         notes=(f"As stated in the reference study; water-level history: {hist}; m = {coef.m:g}, "
                f"k = {coef.k:g}.",),
-        extras={"V": finish(V), "z_m": finish(z_m)},
-    )
+        extras={"V": finish(V), "z_m": finish(z_m)})

@@ -34,9 +34,8 @@ from .common import (
     check_inputs,
     check_nonnegative,
     finish,
-    finish_branch,
-    finish_groups,
     labels,
+    make_result,
 )
 
 CITE_SYNOLAKIS = "Synolakis, C.E. (1987). The runup of solitary waves. J. Fluid Mech. 185, 523-545."
@@ -74,19 +73,10 @@ def _prepare(H: ArrayLike, d: ArrayLike, cot_beta: ArrayLike) -> dict[str, Float
 def _runup(method: str, coefficients: str, a: dict[str, FloatArray], r_over_d: FloatArray,
            branch: np.ndarray, report: ValidityReport, provenance: str, citation: str,
            notes: tuple[str, ...] = ()) -> RunupResult:
-    return RunupResult(
-        method=method,
-        coefficients=coefficients,
-        quantity="R",
-        unit="m",
-        value=finish(r_over_d * a["d"]),
-        groups=finish_groups({"H/d": a["H"] / a["d"], "R/d": r_over_d}),
-        branch=finish_branch(branch),
-        validity=report.emit(stacklevel=4),
-        provenance=provenance,
-        citation=citation,
-        notes=notes,
-    )
+    return make_result(
+        RunupResult, report, method, coefficients, "R", "m", r_over_d * a["d"],
+        groups={"H/d": a["H"] / a["d"], "R/d": r_over_d}, branch=branch, provenance=provenance,
+        citation=citation, notes=notes, stacklevel=5)
 
 
 def synolakis1987_breaking_limit(cot_beta: ArrayLike) -> FloatOrArray:
@@ -305,17 +295,10 @@ def peregrine_williams2001_volume(
     V = 4.0 * vstar * a["R"] ** 2 / (np.sin(beta) * np.cos(beta))
     branch = labels(V.shape, "overtopping")
     branch[r >= 1.0] = "none: Rc >= R"
-    return VolumeResult(
-        method="Peregrine & Williams (2001)",
-        coefficients="PW2001-reconstruction",
-        quantity="V",
-        unit="m3/m",
-        value=finish(V),
-        groups=finish_groups({"Rc/R": r, "V*": vstar, "V/V(0)": vstar * 108.0}),
-        branch=finish_branch(branch),
-        validity=report.emit(),
+    return make_result(
+        VolumeResult, report, "Peregrine & Williams (2001)", "PW2001-reconstruction", "V", "m3/m",
+        V, groups={"Rc/R": r, "V*": vstar, "V/V(0)": vstar * 108.0}, branch=branch,
         provenance="[R] reconstruction of the Peregrine & Williams (2001) solution",
         citation=CITE_PW,
         notes=("Flag 9: confirm against Baldock, Peiris & Hogg (2012) before using as a "
-               "reference.",),
-    )
+               "reference.",))

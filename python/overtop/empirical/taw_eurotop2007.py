@@ -33,11 +33,9 @@ from .common import (
     check_positive,
     deep_water_wavelength,
     dimensionless_discharge_scale,
-    finish,
-    finish_branch,
-    finish_groups,
     iribarren,
     labels,
+    make_result,
     resolve_set,
     taw_type_runup,
     wave_steepness,
@@ -222,20 +220,11 @@ def taw2002(
     report.outside("s_m-1,0", s, None, 0.07)
     report.outside("gamma_b*xi_m-1,0", gb * xi, 0.5, 10.0)
     report.outside("cot_alpha", a["cot_alpha"], 1.0, 7.0)
-    return OvertoppingResult(
-        method=method,
-        coefficients=coef.name,
-        quantity="q",
-        unit="m3/s/m",
-        value=finish(q),
-        groups=finish_groups({"Q": big_q, "Q_b": q_b, "Q_n": q_n, "Q_s": q_s, "xi": xi, "s": s,
-                              "Rc/Hm0": rc / Hm}),
-        branch=finish_branch(branch),
-        validity=report.emit(),
-        provenance=coef.provenance,
-        citation=coef.citation,
-        notes=coef.notes,
-    )
+    return make_result(
+        OvertoppingResult, report, method, coef.name, "q", "m3/s/m", q,
+        groups={"Q": big_q, "Q_b": q_b, "Q_n": q_n, "Q_s": q_s, "xi": xi, "s": s,
+                "Rc/Hm0": rc / Hm},
+        branch=branch, provenance=coef.provenance, citation=coef.citation, notes=coef.notes)
 
 
 def taw2002_runup(
@@ -346,16 +335,8 @@ def eurotop2007_vertical(
         report.outside("h*·Rc/Hm0", x[imp], 0.03, 1.0)
         groups.update({"h*": h_star, "h*Rc/Hm0": x})
         notes = ()
-    return OvertoppingResult(
-        method="EurOtop (2007) vertical wall",
-        coefficients=coef.name,
-        quantity="q",
-        unit="m3/s/m",
-        value=finish(q),
-        groups=finish_groups({"Q": q / dimensionless_discharge_scale(Hm), **groups}),
-        branch=finish_branch(branch),
-        validity=report.emit(),
-        provenance=coef.provenance,
-        citation=CITATION_EUROTOP2007,
-        notes=notes + ("Flag 6: impulsiveness by h* (2007) differs from h^2/(Hm0 L) (2018).",),
-    )
+    return make_result(
+        OvertoppingResult, report, "EurOtop (2007) vertical wall", coef.name, "q", "m3/s/m", q,
+        groups={"Q": q / dimensionless_discharge_scale(Hm), **groups}, branch=branch,
+        provenance=coef.provenance, citation=CITATION_EUROTOP2007,
+        notes=notes + ("Flag 6: impulsiveness by h* (2007) differs from h^2/(Hm0 L) (2018).",))

@@ -24,11 +24,9 @@ from .common import (
     broadcast,
     check_inputs,
     dimensionless_discharge_scale,
-    finish,
-    finish_branch,
-    finish_groups,
     iribarren,
     labels,
+    make_result,
     resolve_set,
     wave_steepness,
 )
@@ -179,20 +177,11 @@ def vandermeer_janssen1995(
     branch[breaking] = "breaking"
     notes = ["Flag 2: regime rule " + ("switch at xi_op = 2 (paper)" if regime == "switch"
                                        else "min of the two branches (TAW 2002 style)")]
-    return OvertoppingResult(
-        method=METHOD,
-        coefficients=coef.name,
-        quantity="q",
-        unit="m3/s/m",
-        value=finish(q),
-        groups=finish_groups({"Q": big_q, "Q_b": q_b, "R_b": r_b, "Q_n": q_n, "R_n": r_n,
-                              "xi_op": xi, "s_op": s_op}),
-        branch=finish_branch(branch),
-        validity=report.emit(),
-        provenance=coef.provenance,
-        citation=CITATION,
-        notes=tuple(notes),
-    )
+    return make_result(
+        OvertoppingResult, report, METHOD, coef.name, "q", "m3/s/m", q,
+        groups={"Q": big_q, "Q_b": q_b, "R_b": r_b, "Q_n": q_n, "R_n": r_n,
+                "xi_op": xi, "s_op": s_op},
+        branch=branch, provenance=coef.provenance, citation=CITATION, notes=tuple(notes))
 
 
 def vandermeer_janssen1995_runup(
@@ -228,15 +217,7 @@ def vandermeer_janssen1995_runup(
     report.outside("cot_alpha", a["cot_alpha"], 1.5, 8.0, what="the tested slopes")
     branch = labels(ratio.shape, "breaking")
     branch[at_max] = "maximum"
-    return RunupResult(
-        method=METHOD,
-        coefficients=coef.name,
-        quantity="Ru2%",
-        unit="m",
-        value=finish(ratio * a["Hs"]),
-        groups=finish_groups({"Ru2%/Hs": ratio, "xi_op": xi}),
-        branch=finish_branch(branch),
-        validity=report.emit(),
-        provenance=coef.provenance,
-        citation=CITATION,
-    )
+    return make_result(
+        RunupResult, report, METHOD, coef.name, "Ru2%", "m", ratio * a["Hs"],
+        groups={"Ru2%/Hs": ratio, "xi_op": xi}, branch=branch, provenance=coef.provenance,
+        citation=CITATION)

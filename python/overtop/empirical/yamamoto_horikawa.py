@@ -40,9 +40,8 @@ from .common import (
     check_positive,
     deep_water_wavelength,
     finish,
-    finish_branch,
-    finish_groups,
     labels,
+    make_result,
 )
 
 METHOD = "Yamamoto & Horikawa (1992)"
@@ -143,20 +142,12 @@ def yamamoto_horikawa1992_runup(
     if K is None:
         report.outside("tan_alpha", tan, *coefficients.tan_range,
                        what="the range of (1-K)C^2 = 3.125 tan^-0.2")
-    return RunupResult(
-        method=METHOD,
-        coefficients=coefficients.name,
-        quantity="R",
-        unit="m",
-        value=finish(R),
-        groups=finish_groups({"R/H0": R / a["H0"], "H0/L0": a["H0"] / L0,
-                              "(1-K)C^2": np.broadcast_to(kc2, R.shape)}),
-        branch=finish_branch(labels(R.shape, "breaking waves")),
-        validity=report.emit(),
-        provenance=coefficients.provenance,
-        citation=CITATION,
-        notes=_NOTES[:1],
-    )
+    return make_result(
+        RunupResult, report, METHOD, coefficients.name, "R", "m", R,
+        groups={"R/H0": R / a["H0"], "H0/L0": a["H0"] / L0,
+                "(1-K)C^2": np.broadcast_to(kc2, R.shape)},
+        branch=labels(R.shape, "breaking waves"), provenance=coefficients.provenance,
+        citation=CITATION, notes=_NOTES[:1])
 
 
 def equivalent_slope(x: ArrayLike, z: ArrayLike, R: float, h_b: float) -> float:
@@ -333,18 +324,9 @@ def yamamoto_horikawa1992(
     notes = _NOTES
     if np.any(np.isinf(a["cot_theta"])) and np.ndim(cot_theta) == 0:
         notes = notes + ("Flat foreshore (theta = 0) assumed in C_q.",)
-    return OvertoppingResult(
-        method=METHOD,
-        coefficients=c.name,
-        quantity="q",
-        unit="m3/s/m",
-        value=finish(q),
-        groups=finish_groups({"X/R": x_over_r, "h_m/H0": hm_over_h, "C_q": cq, "R/H0": run / H,
-                              "Rc/R": a["Rc"] / run}),
-        branch=finish_branch(branch),
-        validity=report.emit(),
-        provenance=c.provenance,
-        citation=CITATION,
-        notes=notes,
-        extras={"V": finish(V), "R": finish(run)},
-    )
+    return make_result(
+        OvertoppingResult, report, METHOD, c.name, "q", "m3/s/m", q,
+        groups={"X/R": x_over_r, "h_m/H0": hm_over_h, "C_q": cq, "R/H0": run / H,
+                "Rc/R": a["Rc"] / run},
+        branch=branch, provenance=c.provenance, citation=CITATION, notes=notes,
+        extras={"V": finish(V), "R": finish(run)})
