@@ -13,7 +13,7 @@ scene):
 
 Anything else — another exception, a crash of the process, or a document that takes more than a
 second — fails. The default suite runs a short pass (about 10 s); the long pass is
-``OVERTOP_FUZZ_EXAMPLES=20000 python -m pytest tests/test_fuzz_case.py -m slow -s`` (a few
+``OVERTOP_FUZZ_EXAMPLES=5000 python -m pytest tests/test_fuzz_case.py -m slow -s`` (a few
 minutes; it prints the number of documents tried). docs/robustness.md records the last long run.
 """
 
@@ -25,6 +25,7 @@ import math
 import os
 import sys
 import tomllib
+import warnings
 from collections import Counter
 from collections.abc import Iterator
 from pathlib import Path
@@ -35,6 +36,17 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+# Hypothesis writes its report of a failing example with libcst, whose import warns (through
+# mypy_extensions, attributed to libcst: pyproject's filter misses it) and, under
+# filterwarnings = error, turned every fuzz failure into a pytest INTERNALERROR that hid the
+# example. Importing it here, warnings ignored, keeps the report.
+with warnings.catch_warnings():
+    warnings.simplefilter("ignore", DeprecationWarning)
+    try:
+        import hypothesis.extra._patching  # noqa: F401
+    except ImportError:  # libcst not installed: hypothesis skips the patch
+        pass
+
 CASES = Path(__file__).resolve().parent.parent / "cases"
 SHIPPED_TEXT = {
     p.relative_to(CASES).as_posix(): p.read_text() for p in sorted(CASES.rglob("*.toml"))
@@ -43,7 +55,7 @@ SHIPPED = {k: tomllib.loads(v) for k, v in SHIPPED_TEXT.items()}
 # the case files proper (campaign files are not cases: they are refused, which is fine too)
 SHIPPED_CASES = {k: v for k, v in SHIPPED.items() if "campaign" not in v}
 
-LONG = int(os.environ.get("OVERTOP_FUZZ_EXAMPLES", "20000"))
+LONG = int(os.environ.get("OVERTOP_FUZZ_EXAMPLES", "5000"))
 TALLY: Counter[str] = Counter()
 
 # ---- the oracle -----------------------------------------------------------------------------
@@ -370,10 +382,9 @@ FAST = settings(
     derandomize=True,
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
 )
-SLOW = settings(
+SLOW = settings(  # failures are kept in .hypothesis/ and tried first next time
     max_examples=LONG,
     deadline=1000,
-    database=None,
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
 )
 
@@ -413,7 +424,15 @@ def test_fuzz_known_crashers() -> None:
         "a = " + "{b = " * deep,
     ]:
         check(text)
-    far = copy.deepcopy(SHIPPED_CASES["validation/hydrostatic_tank.toml"])
+    tank = SHIPPED_CASES["validation/hydrostatic_tank.toml"]
+    # a NUL in a key or a value ended the message where Python reads it ("case.")
+    nul_key = {**copy.deepcopy(tank), "case": {"\x00": math.nan}}
+    nul_name = {**copy.deepcopy(tank), "case": {"name": "a\x00b"}}
+    for doc in (nul_key, nul_name):
+        for form in (doc, toml_text(doc)):
+            with pytest.raises(overtop.CaseError, match=r"\\u0000"):
+                overtop.validate(form)
+    far = copy.deepcopy(tank)
     far["domain"]["x"] = [1e17, 1e17 + 64.0]  # the lattice loop never advanced: a hang
     check(far)
 

@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <limits>
@@ -50,6 +51,40 @@ std::string child(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
 }
 
+/// A string from the document as a message shows it: in double quotes, control characters and
+/// quotes escaped (a NUL would end the message where Python reads it), cut after 60 characters.
+std::string quoted(const std::string& text) {
+  constexpr std::size_t kMaxShown = 60;
+  std::string out = "\"";
+  std::size_t shown = 0;
+  for (const char ch : text) {
+    if (shown++ == kMaxShown) {
+      out += "...";
+      break;
+    }
+    const auto u = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (u < 0x20 || u == 0x7f) {
+      char code[8];
+      std::snprintf(code, sizeof code, "\\u%04x", u);
+      out += code;
+    } else {
+      out += ch;
+    }
+  }
+  return out + "\"";
+}
+
+/// A key from the document as part of a key path: bare if it can be, else quoted.
+std::string key_name(const std::string& key) {
+  const bool bare = !key.empty() && std::all_of(key.begin(), key.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+  });
+  return bare ? key : quoted(key);
+}
+
 std::string item(const std::string& path, std::size_t i) {
   return path + "[" + std::to_string(i) + "]";
 }
@@ -77,7 +112,7 @@ std::string join(const Keys& keys, const std::string& separator) {
 std::string describe(const toml::node& n) {
   switch (n.type()) {
     case toml::node_type::string:
-      return "string \"" + n.as_string()->get() + "\"";
+      return "string " + quoted(n.as_string()->get());
     case toml::node_type::integer:
       return "integer " + std::to_string(n.as_integer()->get());
     case toml::node_type::floating_point:
@@ -114,7 +149,9 @@ void check_keys(const toml::table& t, const std::string& path, const Keys& allow
     const std::string k(key.str());
     bool known = false;
     for (const std::string& a : allowed) known = known || a == k;
-    if (!known) throw CaseError(child(path, k), "unknown key; allowed: " + join(allowed, ", "));
+    if (!known) {
+      throw CaseError(child(path, key_name(k)), "unknown key; allowed: " + join(allowed, ", "));
+    }
   }
 }
 
@@ -168,7 +205,7 @@ E as_enum(const toml::node& n, const std::string& path) {
     if (name == s) return value;
     names.push_back(name);
   }
-  throw CaseError(path, "must be one of " + join(names, " | ") + ", got \"" + s + "\"");
+  throw CaseError(path, "must be one of " + join(names, " | ") + ", got " + quoted(s));
 }
 
 std::vector<double> as_floats(const toml::node& n, const std::string& path) {
@@ -426,7 +463,7 @@ void parse_case_name(const toml::table& root, Case& c) {
   }
   if (!valid) {
     throw CaseError("case.name",
-                    "must be non-empty, only letters, digits and _ . -; got \"" + c.name + "\"");
+                    "must be non-empty, only letters, digits and _ . -; got " + quoted(c.name));
   }
 }
 
