@@ -18,6 +18,13 @@ CellList::CellList(double x_min, double x_max, double y_min, double y_max, doubl
   nx_ = std::max(1, static_cast<int>(std::floor((x_max - x_min) * inv_size_)) + 1);
   ny_ = std::max(1, static_cast<int>(std::floor((y_max - y_min) * inv_size_)) + 1);
   start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
+  set_order(Order::Rows);
+}
+
+void CellList::set_order(Order order) {
+  columns_ = order == Order::ShortLines && nx_ > ny_;
+  nl_ = columns_ ? nx_ : ny_;
+  np_ = columns_ ? ny_ : nx_;
 }
 
 int CellList::cell_x(double px) const {
@@ -31,20 +38,26 @@ int CellList::cell_y(double py) const {
 }
 
 const std::vector<std::uint32_t>& CellList::bin(const std::vector<double>& x,
-                                                const std::vector<double>& y) {
+                                                const std::vector<double>& y, Order order) {
+  set_order(order);
   const std::size_t n = x.size(), ncell = start_.size() - 1;
   ++stamp_;
   cell_of_.resize(n);
   order_.resize(n);
+  sorted_cell_.resize(n);
   std::fill(start_.begin(), start_.end(), 0);
   for (std::size_t i = 0; i < n; ++i) {
-    cell_of_[i] = static_cast<std::uint32_t>(cell_y(y[i]) * nx_ + cell_x(x[i]));
+    cell_of_[i] = static_cast<std::uint32_t>(cell_index(x[i], y[i]));
     ++start_[cell_of_[i] + 1];
   }
   for (std::size_t c = 0; c < ncell; ++c) start_[c + 1] += start_[c];
   // Counting sort, stable: particles keep their relative order inside a cell.
   next_.assign(start_.begin(), start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) order_[next_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t k = next_[cell_of_[i]]++;
+    order_[k] = static_cast<std::uint32_t>(i);
+    sorted_cell_[k] = cell_of_[i];
+  }
   return order_;
 }
 
@@ -55,9 +68,14 @@ std::vector<std::size_t> CellList::sort_order(const std::vector<double>& x,
 }
 
 void CellList::build_sorted(const std::vector<double>& x, const std::vector<double>& y) {
+  set_order(Order::Rows);
   ++stamp_;
+  sorted_cell_.resize(x.size());
   std::fill(start_.begin(), start_.end(), 0);
-  for (std::size_t i = 0; i < x.size(); ++i) ++start_[cell_y(y[i]) * nx_ + cell_x(x[i]) + 1];
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sorted_cell_[i] = static_cast<std::uint32_t>(cell_index(x[i], y[i]));
+    ++start_[sorted_cell_[i] + 1];
+  }
   for (std::size_t c = 0; c + 1 < start_.size(); ++c) start_[c + 1] += start_[c];
 }
 
@@ -66,15 +84,16 @@ std::vector<std::vector<std::size_t>> CellList::neighbour_lists(const std::vecto
                                                                 double radius) const {
   std::vector<std::vector<std::size_t>> out(x.size());
   const double r2 = radius * radius;
+  const int reach = std::max(1, static_cast<int>(std::ceil(radius * inv_size_)));
   for (std::size_t i = 0; i < x.size(); ++i) {
-    for_each_range(x[i], y[i], [&](std::size_t b, std::size_t e) {
+    for_each_forward_range(i, reach, [&](std::size_t b, std::size_t e) {
       for (std::size_t j = b; j < e; ++j) {
         const double dx = x[i] - x[j], dy = y[i] - y[j];
-        if (j != i && dx * dx + dy * dy < r2) out[i].push_back(j);
+        if (dx * dx + dy * dy < r2) out[i].push_back(j), out[j].push_back(i);
       }
     });
-    std::sort(out[i].begin(), out[i].end());
   }
+  for (auto& l : out) std::sort(l.begin(), l.end());
   return out;
 }
 

@@ -1,7 +1,5 @@
 #include "neighbours/neighbour_list.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <stdexcept>
 
@@ -9,8 +7,9 @@ namespace overtop {
 
 namespace {
 
-constexpr std::size_t kMinSegment = 512;  // particles; smaller segments cost more than they balance
-constexpr int kSegmentsPerThread = 4;     // for dynamic load balance between threads
+// Particles per segment, and the most segments: enough of them for dynamic load balance on a
+// few threads, few enough that their look-ahead past their end stays small.
+constexpr std::size_t kSegment = 2048, kMaxSegments = 4096;
 
 }  // namespace
 
@@ -20,8 +19,7 @@ void NeighbourList::build(const CellList& cells, const std::vector<double>& x,
   n_ = x.size();
   if (n_ > kIndex) throw std::length_error("NeighbourList: more than 2^31 - 1 particles");
   radius_ = radius;
-  const std::size_t want = static_cast<std::size_t>(kSegmentsPerThread) * omp_get_max_threads();
-  const std::size_t nseg = std::max<std::size_t>(1, std::min(want, n_ / kMinSegment));
+  const std::size_t nseg = std::clamp<std::size_t>(n_ / kSegment, 1, kMaxSegments);
   seg_.resize(nseg);
   for (std::size_t s = 0; s < nseg; ++s) {
     seg_[s].first = n_ * s / nseg;
@@ -30,7 +28,7 @@ void NeighbourList::build(const CellList& cells, const std::vector<double>& x,
   x_ref_.resize(n_);
   y_ref_.resize(n_);
   const double r2max = radius * radius;
-  const bool all = which == Pairs::All, rows_only = which == Pairs::FluidRows;
+  const bool all = which == Pairs::All;
   const double* px = x.data();
   const double* py = y.data();
   const std::int8_t* pk = kind.data();
@@ -38,29 +36,33 @@ void NeighbourList::build(const CellList& cells, const std::vector<double>& x,
   for (std::size_t s = 0; s < nseg; ++s) {
     Segment& g = seg_[s];
     g.start.resize(g.last - g.first + 1);
+    g.span_end = g.last;
     std::size_t count = 0;
     for (std::size_t i = g.first; i < g.last; ++i) {
       x_ref_[i] = px[i], y_ref_[i] = py[i];
       g.start[i - g.first] = static_cast<std::uint32_t>(count);
       const double xi = px[i], yi = py[i];
       const bool fluid_i = pk[i] == 0;
-      if (rows_only && !fluid_i) continue;
       // Room for every candidate, so the loop below stores without a branch.
       std::size_t candidates = 0;
-      cells.for_each_range(xi, yi, reach,
-                           [&](std::size_t b, std::size_t e) { candidates += e - b; });
+      cells.for_each_forward_range(i, reach,
+                                   [&](std::size_t b, std::size_t e) { candidates += e - b; });
       if (g.index.size() < count + candidates)
         g.index.resize(std::max(count + candidates, 2 * g.index.size()));
       std::uint32_t* out = g.index.data();
-      cells.for_each_range(xi, yi, reach, [&](std::size_t b, std::size_t e) {
+      const std::size_t first = count;
+      cells.for_each_forward_range(i, reach, [&](std::size_t b, std::size_t e) {
         for (std::size_t j = b; j < e; ++j) {
           const double dx = xi - px[j], dy = yi - py[j];
           const bool fluid_j = pk[j] == 0;
-          const bool keep = (dx * dx + dy * dy < r2max) & (j != i) & (all | fluid_i | fluid_j);
+          const bool keep = (dx * dx + dy * dy < r2max) & (all | fluid_i | fluid_j);
           out[count] = static_cast<std::uint32_t>(j) | (fluid_j ? 0u : kNotFluid);
           count += keep;
         }
       });
+      // Entries come in increasing index order: the last is the furthest ahead.
+      if (count > first)
+        g.span_end = std::max<std::size_t>(g.span_end, (out[count - 1] & kIndex) + 1);
     }
     g.start[g.last - g.first] = static_cast<std::uint32_t>(count);
   }
@@ -78,7 +80,7 @@ double NeighbourList::max_displacement2(const std::vector<double>& x,
   return m;
 }
 
-std::size_t NeighbourList::entries() const {
+std::size_t NeighbourList::pairs() const {
   std::size_t e = 0;
   for (const auto& g : seg_) e += g.start.empty() ? 0 : g.start.back();
   return e;

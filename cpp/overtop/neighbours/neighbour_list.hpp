@@ -1,12 +1,14 @@
 // Neighbour lists built from the cell list (Verlet 1967 lists, with a skin as in molecular
-// dynamics): for each particle, the indices of the particles within a radius, stored once per
-// step so that every evaluation of the step runs a dense loop over true neighbours instead of
-// testing the ~3x more candidates of the 3x3 cells (DESIGN.md section 8).
+// dynamics): each pair of particles closer than a radius (the kernel support plus a skin) is
+// stored once, with the lower index, so that a pair-symmetric loop computes each pair once and
+// every evaluation of a step runs over true neighbours instead of testing the ~6x more
+// candidates of the 3x3 cells (DESIGN.md section 8).
 //
 // The list is stored in segments of consecutive particles (one buffer each, filled by one thread,
-// reused from step to step: no allocation once warm). A skin (radius = support + skin) keeps the
-// list valid while no particle has moved more than skin / 2 since it was built; the caller checks
-// that (max_displacement2) and rebuilds otherwise.
+// reused from step to step: no allocation once warm). The segments depend on the particle count
+// only, so that loops over them give the same sums on any number of threads. A skin (radius =
+// support + skin) keeps the list valid while no particle has moved more than skin / 2 since it
+// was built; the caller checks that (max_displacement2) and rebuilds otherwise.
 #pragma once
 
 #include <cstddef>
@@ -24,14 +26,14 @@ class NeighbourList {
   static constexpr std::uint32_t kNotFluid = 1u << 31;
   static constexpr std::uint32_t kIndex = kNotFluid - 1;
 
-  /// Which pairs are stored: all (j != i); those with at least one fluid particle (kind[] == 0;
-  /// wall-wall pairs do nothing in any interaction); or only rows of fluid particles (for walls
-  /// that take no part in the sums).
-  enum class Pairs { All, WithFluid, FluidRows };
+  /// Which pairs are stored: all, or those with at least one fluid particle (kind[] == 0;
+  /// wall-wall pairs do nothing in any interaction).
+  enum class Pairs { All, WithFluid };
 
-  /// For every point i, the j != i with |x_i - x_j| < radius, in the order the cell ranges give
-  /// them (rows bottom to top, index order in a row). `reach` is the number of cells searched on
-  /// each side (1 when radius <= the cell side). Remembers the positions for max_displacement2.
+  /// For every point i, the j > i with |x_i - x_j| < radius, in index order. The points must be
+  /// in the order of the cells' last binning; `reach` is the number of cells searched on each
+  /// side around the cell a point was binned into (1 when radius <= the cell side and the points
+  /// have not moved since). Remembers the positions for max_displacement2.
   void build(const CellList& cells, const std::vector<double>& x, const std::vector<double>& y,
              const std::vector<std::int8_t>& kind, double radius, Pairs which, int reach = 1);
 
@@ -40,14 +42,15 @@ class NeighbourList {
 
   struct Segment {
     std::size_t first = 0, last = 0;   // particles [first, last)
+    std::size_t span_end = 0;          // 1 + the largest index listed (>= last)
     std::vector<std::uint32_t> start;  // last - first + 1 offsets into index
-    std::vector<std::uint32_t> index;  // neighbour indices
+    std::vector<std::uint32_t> index;  // neighbour entries
   };
   const std::vector<Segment>& segments() const { return seg_; }
   std::size_t size() const { return n_; }
   double radius() const { return radius_; }
-  /// Total stored entries (sum over particles of their neighbour counts).
-  std::size_t entries() const;
+  /// Stored pairs (each once).
+  std::size_t pairs() const;
   /// Bytes held (capacity of the buffers), for the memory budget.
   std::size_t bytes() const;
 

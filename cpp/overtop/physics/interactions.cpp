@@ -1,5 +1,7 @@
 #include "physics/interactions.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -21,13 +23,57 @@ struct has_apply_wall<V, std::void_t<decltype(&V::apply_wall)>> : std::true_type
 
 constexpr double kMinSkin = 0.005;  // smallest neighbour-list skin, fraction of the support
 
-/// The pair loop, instantiated once per combination of terms.
+/// The pair seen from j: separation and velocity difference reversed, densities swapped.
+/// (Field by field: a copy of the whole struct would keep the loops from vectorising.)
+inline terms::Pair reversed(const terms::Pair& q) {
+  terms::Pair r;
+  r.dx = -q.dx, r.dy = -q.dy, r.r2 = q.r2, r.F = q.F, r.dvx = -q.dvx, r.dvy = -q.dvy;
+  r.rho_i = q.rho_j, r.rho_j = q.rho_i, r.y_diff = -q.y_diff;
+  return r;
+}
+
+/// Adds the j-side terms of one particle's pairs (computed by a vectorised loop into jx, jy, jd)
+/// to the segment's sums, indexed by particle (the j of a list are distinct).
+inline void scatter(const std::uint32_t* nb, std::size_t count, const float* jx, const float* jy,
+                    const float* jd, float* bx, float* by, float* bd) {
+  for (std::size_t t = 0; t < count; ++t) {
+    const std::uint32_t j = nb[t] & NeighbourList::kIndex;
+    bx[j] += jx[t];
+    by[j] += jy[t];
+    bd[j] += jd[t];
+  }
+}
+
+/// The viscosity of a pair on its first particle, fluid-fluid or (a term's apply_wall, where it
+/// has one) with a wall particle as the second; added to (ax, ay) as one sum.
+template <class Viscosity>
+inline void viscosity(const terms::Pair& q, const terms::Constants& k, bool wall_partner, float& ax,
+                      float& ay) {
+  float fx = 0.0f, fy = 0.0f, wx = 0.0f, wy = 0.0f;
+  Viscosity::apply(q, k, fx, fy);
+  if constexpr (has_apply_wall<Viscosity>::value) {
+    Viscosity::apply_wall(q, k, wx, wy);
+  } else {
+    wx = fx, wy = fy;
+  }
+  ax += wall_partner ? wx : fx;
+  ay += wall_partner ? wy : fy;
+}
+
+/// The pair loop, instantiated once per combination of terms: each pair of the neighbour list
+/// (i < j) is computed once and acts on both particles (the pressure and viscosity forces are
+/// opposite, the continuity terms equal, density diffusion and the wall terms each side's own:
+/// every term is applied from both ends, with the pair reversed for j).
 ///
-/// The inner loops over a particle's neighbour list are written to vectorise (omp simd): no
-/// branches (a pair beyond the support, in the list's skin, gets F = 0, so every term it feeds
-/// adds an exact zero; a term that applies to some pairs only is selected, not branched to), the
-/// wall flag comes with the index, and the constants are private copies. Each particle's sums
-/// are its own (a gather), so the result does not depend on the number of threads.
+/// Threads need no atomics: a segment of the list adds its particles' (j-side) terms into its
+/// own buffer, which covers the particles it looks ahead to; the buffers are then summed per
+/// particle in segment order. The segments depend on the particle count only, so the sums, and
+/// the results, are the same on any number of threads.
+///
+/// The inner loops are written to vectorise (omp simd): no branches (a pair beyond the support,
+/// in the list's skin, gets F = 0, so every term it feeds adds an exact zero; a term that applies
+/// to some pairs only is selected), the wall flag comes with the index, the constants are
+/// private copies, and the j's of one list are distinct, so the j-side additions do not collide.
 template <class Shape, class Viscosity, class Diffusion, class Wall>
 InteractionStats pair_loop(Particles& P, const Interaction::Work& w) {
   const kernels::Kernel<Shape> kernel(w.h);
@@ -41,96 +87,176 @@ InteractionStats pair_loop(Particles& P, const Interaction::Work& w) {
   const float* wnx = P.nx.data();
   const float* wny = P.ny.data();
   const float* pr = w.prho2;
-  float* out_ax = P.ax.data();
-  float* out_ay = P.ay.data();
-  float* out_dr = P.drho.data();
   constexpr std::int8_t kFluid = static_cast<std::int8_t>(Kind::Fluid);
   constexpr std::uint32_t kIndex = NeighbourList::kIndex, kNotFluid = NeighbourList::kNotFluid;
   const auto& segments = w.list->segments();
   const std::size_t nseg = segments.size();
+  std::vector<Interaction::Sums>& sums = *w.sums;
+  sums.resize(nseg);
 
-  float max_accel2 = 0.0f, max_visc = 0.0f;
-#pragma omp parallel for schedule(dynamic, 1) firstprivate(kernel, k) \
-    reduction(max                                                     \
-              : max_accel2, max_visc)
-  for (std::size_t s = 0; s < nseg; ++s) {
-    const NeighbourList::Segment& g = segments[s];
-    const float support2 = kernel.support2;
-    for (std::size_t i = g.first; i < g.last; ++i) {
-      const std::uint32_t* nb = g.index.data() + g.start[i - g.first];
-      const std::size_t count = g.start[i - g.first + 1] - g.start[i - g.first];
-      const double xi = x[i], yi = y[i];
-      const float ui = u[i], vi = v[i];
-      float ax = 0.0f, ay = 0.0f, dr = 0.0f;
-      if (kind[i] == kFluid) {
-        const float rhoi = rho[i], pri = pr[i];
-        float vmax = 0.0f;
+  std::vector<Interaction::Sums>& scratch = *w.scratch;  // per thread: one particle's j-sides
+  scratch.resize(static_cast<std::size_t>(omp_get_max_threads()));
+
+  float max_visc = 0.0f;
+#pragma omp parallel firstprivate(kernel, k) reduction(max : max_visc)
+  {
+    Interaction::Sums& J = scratch[static_cast<std::size_t>(omp_get_thread_num())];
+#pragma omp for schedule(dynamic, 1)
+    for (std::size_t s = 0; s < nseg; ++s) {
+      const NeighbourList::Segment& g = segments[s];
+      const float support2 = kernel.support2;
+      Interaction::Sums& S = sums[s];
+      std::size_t longest = 0;
+      for (std::size_t i = g.first; i < g.last; ++i)
+        longest = std::max<std::size_t>(longest, g.start[i - g.first + 1] - g.start[i - g.first]);
+      if (J.ax.size() < longest) J.ax.resize(longest), J.ay.resize(longest), J.dr.resize(longest);
+      float* const jx = J.ax.data();
+      float* const jy = J.ay.data();
+      float* const jd = J.dr.data();
+      const std::size_t span = g.span_end - g.first;
+      S.ax.assign(span, 0.0f), S.ay.assign(span, 0.0f), S.dr.assign(span, 0.0f);
+      // Indexed by particle: b*[j] for j in [g.first, g.span_end).
+      float* const bx = S.ax.data();
+      float* const by = S.ay.data();
+      float* const bd = S.dr.data();
+      const std::size_t o = g.first;
+      float seg_vmax = 0.0f;
+      for (std::size_t i = g.first; i < g.last; ++i) {
+        const std::uint32_t* nb = g.index.data() + g.start[i - o];
+        const std::size_t count = g.start[i - o + 1] - g.start[i - o];
+        const double xi = x[i], yi = y[i];
+        const float ui = u[i], vi = v[i], rhoi = rho[i], pri = pr[i];
+        float ax = 0.0f, ay = 0.0f, dr = 0.0f, vmax = 0.0f;
+        if (kind[i] == kFluid) {
 #pragma omp simd reduction(+ : ax, ay, dr) reduction(max : vmax)
-        for (std::size_t t = 0; t < count; ++t) {
-          const std::uint32_t entry = nb[t];
-          const std::uint32_t j = entry & kIndex;
-          const bool fluid_j = (entry & kNotFluid) == 0;
-          terms::Pair q;
-          q.dx = static_cast<float>(xi - x[j]);
-          q.dy = static_cast<float>(yi - y[j]);
-          q.r2 = q.dx * q.dx + q.dy * q.dy;
-          // In the sums: inside the support, and not a wall that acts by its own force below.
-          const bool sph = (q.r2 < support2) & (fluid_j | Wall::wall_as_fluid);
-          const float Fk = kernel.F(std::sqrt(q.r2));
-          q.F = sph ? Fk : 0.0f;
-          q.dvx = ui - u[j];
-          q.dvy = vi - v[j];
-          q.rho_i = rhoi;
-          q.rho_j = rho[j];
-          q.y_diff = q.dy;
-          const float vr = q.dvx * q.dx + q.dvy * q.dy;
-          dr += k.m * vr * q.F;
-          const float fp = -k.m * (pri + pr[j]) * q.F;
-          ax += fp * q.dx;
-          ay += fp * q.dy;
-          // Viscosity, fluid-fluid or (a term's apply_wall, where it has one) fluid-wall.
-          float vfx = 0.0f, vfy = 0.0f, vwx = 0.0f, vwy = 0.0f;
-          Viscosity::apply(q, k, vfx, vfy);
-          if constexpr (has_apply_wall<Viscosity>::value) {
-            Viscosity::apply_wall(q, k, vwx, vwy);
-          } else {
-            vwx = vfx, vwy = vfy;
-          }
-          ax += fluid_j ? vfx : vwx;
-          ay += fluid_j ? vfy : vwy;
-          const float diffusion = Diffusion::apply(q, k);
-          dr += fluid_j ? diffusion : 0.0f;
-          const float visc = std::fabs(vr) / (q.r2 + k.eta2);
-          vmax = std::max(vmax, sph ? visc : 0.0f);
-        }
-        if constexpr (!Wall::wall_as_fluid) {
           for (std::size_t t = 0; t < count; ++t) {
-            if ((nb[t] & kNotFluid) == 0) continue;
-            const std::uint32_t j = nb[t] & kIndex;
-            terms::Pair q{};
+            const std::uint32_t entry = nb[t];
+            const std::uint32_t j = entry & kIndex;
+            const bool fluid_j = (entry & kNotFluid) == 0;
+            terms::Pair q;
             q.dx = static_cast<float>(xi - x[j]);
             q.dy = static_cast<float>(yi - y[j]);
             q.r2 = q.dx * q.dx + q.dy * q.dy;
+            // In the sums: inside the support, and not a wall that acts by its own force below.
+            const bool sph = (q.r2 < support2) & (fluid_j | Wall::wall_as_fluid);
+            const float Fk = kernel.F(std::sqrt(q.r2));
+            q.F = sph ? Fk : 0.0f;
+            q.dvx = ui - u[j];
+            q.dvy = vi - v[j];
+            q.rho_i = rhoi;
+            q.rho_j = rho[j];
+            q.y_diff = q.dy;
+            const terms::Pair qj = reversed(q);
+            const float vr = q.dvx * q.dx + q.dvy * q.dy;
+            const float continuity = k.m * vr * q.F;
+            const float fp = -k.m * (pri + pr[j]) * q.F;
+            float vix = 0.0f, viy = 0.0f, vjx = 0.0f, vjy = 0.0f;
+            viscosity<Viscosity>(q, k, !fluid_j, vix, viy);
+            viscosity<Viscosity>(qj, k, false, vjx, vjy);
+            const float di = Diffusion::apply(q, k), dj = Diffusion::apply(qj, k);
+            ax += fp * q.dx + vix;
+            ay += fp * q.dy + viy;
+            dr += continuity + (fluid_j ? di : 0.0f);
+            jx[t] = fp * qj.dx + vjx;
+            jy[t] = fp * qj.dy + vjy;
+            jd[t] = continuity + (fluid_j ? dj : 0.0f);
+            const float visc = std::fabs(vr) / (q.r2 + k.eta2);
+            vmax = std::max(vmax, sph ? visc : 0.0f);
+          }
+          scatter(nb, count, jx, jy, jd, bx - o, by - o, bd - o);
+          if constexpr (!Wall::wall_as_fluid) {
+            for (std::size_t t = 0; t < count; ++t) {
+              if ((nb[t] & kNotFluid) == 0) continue;
+              const std::uint32_t j = nb[t] & kIndex;
+              terms::Pair q{};
+              q.dx = static_cast<float>(xi - x[j]);
+              q.dy = static_cast<float>(yi - y[j]);
+              q.r2 = q.dx * q.dx + q.dy * q.dy;
+              if (q.r2 >= support2) continue;
+              Wall::wall_force(q, wnx[j], wny[j], k, ax, ay);
+            }
+          }
+        } else if constexpr (Wall::wall_as_fluid) {
+          // A dynamic wall particle (its list holds only fluid): continuity on both, and the
+          // pressure and wall viscosity on the fluid particle.
+#pragma omp simd reduction(+ : dr) reduction(max : vmax)
+          for (std::size_t t = 0; t < count; ++t) {
+            const std::uint32_t j = nb[t] & kIndex;
+            terms::Pair q;
+            q.dx = static_cast<float>(xi - x[j]);
+            q.dy = static_cast<float>(yi - y[j]);
+            q.r2 = q.dx * q.dx + q.dy * q.dy;
+            const bool sph = q.r2 < support2;
+            const float Fk = kernel.F(std::sqrt(q.r2));
+            q.F = sph ? Fk : 0.0f;
+            q.dvx = ui - u[j];
+            q.dvy = vi - v[j];
+            q.rho_i = rhoi;
+            q.rho_j = rho[j];
+            q.y_diff = q.dy;
+            const terms::Pair qj = reversed(q);
+            const float vr = q.dvx * q.dx + q.dvy * q.dy;
+            const float continuity = k.m * vr * q.F;
+            const float fp = -k.m * (pri + pr[j]) * q.F;
+            float vjx = 0.0f, vjy = 0.0f;
+            viscosity<Viscosity>(qj, k, true, vjx, vjy);
+            dr += continuity;
+            jx[t] = fp * qj.dx + vjx;
+            jy[t] = fp * qj.dy + vjy;
+            jd[t] = continuity;
+            const float visc = std::fabs(vr) / (q.r2 + k.eta2);
+            vmax = std::max(vmax, sph ? visc : 0.0f);
+          }
+          scatter(nb, count, jx, jy, jd, bx - o, by - o, bd - o);
+        } else {
+          // A repulsive wall particle: its force on the fluid particles after it in the list.
+          for (std::size_t t = 0; t < count; ++t) {
+            const std::uint32_t j = nb[t] & kIndex;
+            terms::Pair q{};  // seen from the fluid particle j
+            q.dx = static_cast<float>(x[j] - xi);
+            q.dy = static_cast<float>(y[j] - yi);
+            q.r2 = q.dx * q.dx + q.dy * q.dy;
             if (q.r2 >= support2) continue;
-            Wall::wall_force(q, wnx[j], wny[j], k, ax, ay);
+            Wall::wall_force(q, wnx[i], wny[i], k, bx[j - o], by[j - o]);
           }
         }
+        bx[i - o] += ax;
+        by[i - o] += ay;
+        bd[i - o] += dr;
+        seg_vmax = std::max(seg_vmax, vmax);
+      }
+      max_visc = std::max(max_visc, seg_vmax);
+    }
+  }
+
+  // Each particle's sum over the buffers that cover it, in segment order; gravity on the fluid.
+  float* out_ax = P.ax.data();
+  float* out_ay = P.ay.data();
+  float* out_dr = P.drho.data();
+  std::size_t ahead = 0;  // the furthest a segment looks past its end
+  for (const auto& g : segments) ahead = std::max(ahead, g.span_end - g.last);
+  float max_accel2 = 0.0f;
+#pragma omp parallel for schedule(dynamic, 1) reduction(max : max_accel2)
+  for (std::size_t s = 0; s < nseg; ++s) {
+    const NeighbourList::Segment& g = segments[s];
+    std::size_t s0 = s;  // the first segment whose buffer reaches into this one
+    while (s0 > 0 && segments[s0 - 1].last + ahead > g.first) --s0;
+    for (std::size_t i = g.first; i < g.last; ++i) {
+      float ax = 0.0f, ay = 0.0f, dr = 0.0f;
+      for (std::size_t r = s0; r <= s; ++r) {
+        const NeighbourList::Segment& h = segments[r];
+        if (i >= h.span_end) continue;
+        ax += sums[r].ax[i - h.first];
+        ay += sums[r].ay[i - h.first];
+        dr += sums[r].dr[i - h.first];
+      }
+      if (kind[i] == kFluid) {
         ay -= k.gravity;
         const float a2 = ax * ax + ay * ay;
         max_accel2 = a2 > max_accel2 ? a2 : max_accel2;
-        max_visc = vmax > max_visc ? vmax : max_visc;
-      } else if constexpr (Wall::wall_as_fluid) {
-        // A dynamic wall particle: continuity from the fluid only (its list holds only fluid).
-#pragma omp simd reduction(+ : dr)
-        for (std::size_t t = 0; t < count; ++t) {
-          const std::uint32_t j = nb[t] & kIndex;
-          const float dx = static_cast<float>(xi - x[j]);
-          const float dy = static_cast<float>(yi - y[j]);
-          const float r2 = dx * dx + dy * dy;
-          const float Fk = kernel.F(std::sqrt(r2));
-          const float F = r2 < support2 ? Fk : 0.0f;
-          dr += k.m * ((ui - u[j]) * dx + (vi - v[j]) * dy) * F;
-        }
+      } else {
+        ax = 0.0f, ay = 0.0f;                 // walls do not move by the fluid's forces
+        if (!Wall::wall_as_fluid) dr = 0.0f;  // and repulsive ones keep their density
       }
       out_ax[i] = ax;
       out_ay[i] = ay;
@@ -186,8 +312,7 @@ Interaction::Interaction(const Numerics& numerics, double h, const terms::Consta
     description_ += std::string("; kernel ") + Shape::name + " (" + Shape::reference + ")";
     return pick_viscosity<Shape>(numerics, description_);
   });
-  pairs_ = numerics.boundary == BoundaryType::MonaghanKos ? NeighbourList::Pairs::FluidRows
-                                                          : NeighbourList::Pairs::WithFluid;
+  pairs_ = NeighbourList::Pairs::WithFluid;
 }
 
 void Interaction::update_list(const Particles& P, const CellList& cells) {
@@ -205,7 +330,8 @@ void Interaction::update_list(const Particles& P, const CellList& cells) {
     // displacement since the binning requires (exact, and rare).
     drift_ += moved;
     const double skin = std::max(list_.radius() - exact, 4.0 * moved);
-    const int reach = static_cast<int>(std::ceil((exact + skin + drift_) / cells.cell_size()));
+    const int reach =
+        static_cast<int>(std::ceil((exact + skin + 2.0 * drift_) / cells.cell_size()));
     list_.build(cells, P.x, P.y, P.kind, exact + skin, pairs_, std::max(1, reach));
     ++lists_built_;
     return;
@@ -232,9 +358,13 @@ InteractionStats Interaction::compute(Particles& P, const CellList& cells) {
   const std::size_t n = P.size();
   prho2_.resize(n);
   // p / rho^2 per particle, so the pair loop does no division for the pressure term.
-  for (std::size_t i = 0; i < n; ++i) prho2_[i] = P.p[i] / (P.rho[i] * P.rho[i]);
+  float* pr = prho2_.data();
+  const float* p = P.p.data();
+  const float* rho = P.rho.data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) pr[i] = p[i] / (rho[i] * rho[i]);
   ++evaluations_;
-  return fn_(P, Work{&list_, prho2_.data(), h_, k_});
+  return fn_(P, Work{&list_, prho2_.data(), h_, k_, &sums_, &scratch_});
 }
 
 }  // namespace overtop

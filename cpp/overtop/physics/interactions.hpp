@@ -1,5 +1,5 @@
-// The interaction pass: for every particle, sum the pair terms over its neighbours
-// (a gather: each particle writes only its own derivatives, so threads need no atomics).
+// The interaction pass: for every particle, sum the pair terms over its neighbours, each pair
+// computed once for both of its particles.
 #pragma once
 
 #include <cstdint>
@@ -38,12 +38,18 @@ class Interaction {
   std::uint64_t lists_built() const { return lists_built_; }
   std::uint64_t evaluations() const { return evaluations_; }
 
-  /// Everything an instantiation of the pair loop reads besides the particles.
+  /// A list segment's sums over the particles it reaches (from its first particle on).
+  struct Sums {
+    std::vector<float> ax, ay, dr;
+  };
+  /// Everything an instantiation of the pair loop uses besides the particles.
   struct Work {
     const NeighbourList* list;
     const float* prho2;  // p / rho^2 per particle
     double h;
     terms::Constants k;
+    std::vector<Sums>* sums;     // one per list segment, reused
+    std::vector<Sums>* scratch;  // one per thread, reused
   };
   using Fn = InteractionStats (*)(Particles&, const Work&);
 
@@ -57,6 +63,7 @@ class Interaction {
   NeighbourList::Pairs pairs_;
   NeighbourList list_;
   std::vector<float> prho2_;
+  std::vector<Sums> sums_, scratch_;
   std::uint64_t list_stamp_ = 0;
   bool have_list_ = false;
   int evaluations_since_bin_ = 0;
