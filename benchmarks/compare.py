@@ -49,7 +49,8 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("before")
     ap.add_argument("after")
-    ap.add_argument("case", nargs="?", default=str(ROOT / "cases/validation/dam_break_martin_moyce.toml"))
+    default_case = ROOT / "cases/validation/dam_break_martin_moyce.toml"
+    ap.add_argument("case", nargs="?", default=str(default_case))
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--threads-after", type=int, help="threads for AFTER (default --threads)")
     ap.add_argument("--end-time", type=float)

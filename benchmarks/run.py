@@ -102,7 +102,8 @@ def bench(exe: str, scene: str, n: int, threads: int, steps: int, repeats: int,
     us, peak = [], 0
     for _ in range(repeats):
         attrs, rss = run_once(exe, toml, out, threads, end)
-        us.append(1e6 * float(attrs["wall_time"]) / (int(attrs["steps"]) * int(attrs["n_particles"])))
+        particle_steps = int(attrs["steps"]) * int(attrs["n_particles"])
+        us.append(1e6 * float(attrs["wall_time"]) / particle_steps)
         peak = max(peak, rss)
     nb = neighbours_per_particle(out)
     npart = int(attrs["n_particles"])
@@ -203,7 +204,8 @@ def table(results: list[Result]) -> str:
             "| neighbours/particle | peak MB | bytes/particle |\n"
             "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n")
     rows = "".join(
-        f"| {r.scene} | {r.n} | {r.threads} | {r.steps} | {r.us:.3f} | {r.us_min:.3f}–{r.us_max:.3f} "
+        f"| {r.scene} | {r.n} | {r.threads} | {r.steps} | {r.us:.3f} "
+        f"| {r.us_min:.3f}–{r.us_max:.3f} "
         f"| {r.neighbours:.1f} | {r.peak_mb:.0f} | {r.bytes_per_particle:.0f} |\n"
         for r in results)
     return head + rows
@@ -272,7 +274,8 @@ def main(argv: list[str] | None = None) -> int:
     lines += [f"- machine: {info['cpu']}; load average {load0[0]:.2f} before, {load1[0]:.2f} after",
               f"- compiler: {info['compiler']}; flags: {info['flags']}",
               f"- program: {info['exe']}",
-              f"- {a.repeats} repeats (1 above 500k particles), median; ~{a.steps} steps from t = 0",
+              f"- {a.repeats} repeats (1 above 500k particles), median; "
+              f"~{a.steps} steps from t = 0",
               ""]
     if results:
         lines += [table(results), speedups(results), ""]

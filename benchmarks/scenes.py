@@ -105,7 +105,7 @@ def beach(n: int, coefh: float = COEFH_FLUME, end_time: float = 1.0) -> dict[str
     probe = make(0.01)
     (x0, x1) = probe["fluid"]["region"][0]["x"]
     pts = probe["wall"][0]["points"]
-    length = sum(math.dist(a, b) for a, b in zip(pts, pts[1:]))
+    length = sum(math.dist(a, b) for a, b in zip(pts, pts[1:], strict=False))
     area = 0.26 * (x1 - x0) - 0.5 * 0.26 * (0.26 / 0.1074)  # flat part minus the wedge
     s = (-3 * length + math.sqrt((3 * length) ** 2 + 4 * area * n)) / (2 * area)
     case = make(round(1.0 / s, 7))
