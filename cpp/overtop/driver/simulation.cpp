@@ -237,13 +237,39 @@ void Simulation::sort_and_bin() {
 }
 
 void Simulation::equation_of_state() {
+  // TaitEOS::pressure, B ((rho/rho0)^gamma - 1), evaluated as B ((1 + d)^gamma - 1) with
+  // d = (rho - rho0)/rho0 (rho - rho0 is exact in float): for an integer gamma (7, the usual) by
+  // Horner's rule over the binomial coefficients, which needs no pow and loses nothing to the
+  // cancellation near rho0 that pow(.) - 1 suffers (~1e-5 of the pressure at 1 m depth);
+  // otherwise as expm1(gamma log1p(d)).
+  constexpr int kMaxBinomialGamma = 16;
   const TaitEOS eos{case_.rho0, res_.c0, case_.numerics.gamma};
+  const double gamma = case_.numerics.gamma;
+  const auto g = static_cast<int>(std::lround(gamma));
+  const bool integral = std::fabs(gamma - g) < 1e-12 && g >= 1 && g <= kMaxBinomialGamma;
+  float binomial[kMaxBinomialGamma + 1] = {};  // C(g, k)
+  binomial[0] = 1.0f;
+  for (int k = 1; integral && k <= g; ++k)
+    binomial[k] = binomial[k - 1] * static_cast<float>(g - k + 1) / static_cast<float>(k);
+  const auto B = static_cast<float>(eos.B()), rho0 = static_cast<float>(case_.rho0);
+  const auto gf = static_cast<float>(gamma);
+  const float* rho = P_.rho.data();
+  float* p = P_.p.data();
   float rho_max = 0.0f;
   const std::size_t n = P_.size();
 #pragma omp parallel for schedule(static) reduction(max : rho_max)
   for (std::size_t i = 0; i < n; ++i) {
-    P_.p[i] = eos.pressure(P_.rho[i]);
-    rho_max = std::max(rho_max, P_.rho[i]);
+    const float d = (rho[i] - rho0) / rho0;
+    float e;  // (1 + d)^gamma - 1
+    if (integral) {
+      e = 1.0f;
+      for (int k = g - 1; k >= 1; --k) e = e * d + binomial[k];
+      e *= d;
+    } else {
+      e = std::expm1(gf * std::log1p(d));
+    }
+    p[i] = B * e;
+    rho_max = std::max(rho_max, rho[i]);
   }
   c_max_ = eos.sound_speed(rho_max);
 }

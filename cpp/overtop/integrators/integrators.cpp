@@ -10,15 +10,14 @@ namespace {
 
 constexpr std::int8_t kFluid = static_cast<std::int8_t>(Kind::Fluid);
 
-/// rho = base + f * drho for every particle; dynamic wall particles never fall below rho0.
-void update_density(Particles& P, const std::vector<float>& base, float f, float rho0) {
-  const std::size_t n = P.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const float r = base[i] + f * P.drho[i];
-    P.rho[i] = (P.kind[i] == kFluid) ? r : std::max(r, rho0);
-  }
+/// rho = base + f * drho; dynamic wall particles never fall below rho0.
+inline float new_density(float base, float f, float drho, bool fluid, float rho0) {
+  const float r = base + f * drho;
+  return fluid ? r : std::max(r, rho0);
 }
+
+// Each step is one pass over the particles per stage (saving the start, moving, updating the
+// density together), so that the arrays are read once and the threads meet once per stage.
 
 class Symplectic final : public Integrator {
  public:
@@ -26,32 +25,40 @@ class Symplectic final : public Integrator {
   const char* name() const override { return "symplectic (Leimkuhler et al. 1996)"; }
   void advance(Particles& P, double t, double dt, const Derivatives& derivatives,
                const WallMotion& walls) override {
-    P.save_start();
     const std::size_t n = P.size();
-    const float hdt = static_cast<float>(0.5 * dt);
-    // Predictor to t + dt/2.
+    const float hdt = static_cast<float>(0.5 * dt), fdt = static_cast<float>(dt), r0 = rho0_;
+    double *x = P.x.data(), *y = P.y.data(), *x0 = P.x0.data(), *y0 = P.y0.data();
+    float *u = P.u.data(), *v = P.v.data(), *rho = P.rho.data();
+    float *u0 = P.u0.data(), *v0 = P.v0.data(), *rho_0 = P.rho0.data();
+    const float *ax = P.ax.data(), *ay = P.ay.data(), *drho = P.drho.data();
+    const std::int8_t* kind = P.kind.data();
+    // Save the start; predictor to t + dt/2.
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      if (P.kind[i] != kFluid) continue;
-      P.x[i] += hdt * P.u[i];
-      P.y[i] += hdt * P.v[i];
-      P.u[i] += hdt * P.ax[i];
-      P.v[i] += hdt * P.ay[i];
+      x0[i] = x[i], y0[i] = y[i], u0[i] = u[i], v0[i] = v[i], rho_0[i] = rho[i];
+      const bool fluid = kind[i] == kFluid;
+      if (fluid) {
+        x[i] += hdt * u[i];
+        y[i] += hdt * v[i];
+        u[i] += hdt * ax[i];
+        v[i] += hdt * ay[i];
+      }
+      rho[i] = new_density(rho_0[i], hdt, drho[i], fluid, r0);
     }
-    update_density(P, P.rho0, hdt, rho0_);
     walls(P, t + 0.5 * dt);
     derivatives();
     // Corrector to t + dt.
-    const float fdt = static_cast<float>(dt);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      if (P.kind[i] != kFluid) continue;
-      P.u[i] = P.u0[i] + fdt * P.ax[i];
-      P.v[i] = P.v0[i] + fdt * P.ay[i];
-      P.x[i] = P.x0[i] + 0.5 * dt * (static_cast<double>(P.u0[i]) + P.u[i]);
-      P.y[i] = P.y0[i] + 0.5 * dt * (static_cast<double>(P.v0[i]) + P.v[i]);
+      const bool fluid = kind[i] == kFluid;
+      if (fluid) {
+        u[i] = u0[i] + fdt * ax[i];
+        v[i] = v0[i] + fdt * ay[i];
+        x[i] = x0[i] + 0.5 * dt * (static_cast<double>(u0[i]) + u[i]);
+        y[i] = y0[i] + 0.5 * dt * (static_cast<double>(v0[i]) + v[i]);
+      }
+      rho[i] = new_density(rho_0[i], fdt, drho[i], fluid, r0);
     }
-    update_density(P, P.rho0, fdt, rho0_);
     walls(P, t + dt);
   }
 
@@ -68,21 +75,28 @@ class Verlet final : public Integrator {
     // P.u0, P.v0, P.rho0 hold the state at t - dt (the leap-frog partner).
     const bool euler = (step_++ % every_) == 0;
     const std::size_t n = P.size();
-    const float fdt = static_cast<float>(dt), f = euler ? fdt : 2.0f * fdt;
-    std::vector<float> rho_prev = euler ? P.rho : P.rho0;
-    P.x0 = P.x, P.y0 = P.y;
+    const float fdt = static_cast<float>(dt), f = euler ? fdt : 2.0f * fdt, r0 = rho0_;
+    double *x = P.x.data(), *y = P.y.data(), *x0 = P.x0.data(), *y0 = P.y0.data();
+    float *u = P.u.data(), *v = P.v.data(), *rho = P.rho.data();
+    float *u0 = P.u0.data(), *v0 = P.v0.data(), *rho_0 = P.rho0.data();
+    const float *ax = P.ax.data(), *ay = P.ay.data(), *drho = P.drho.data();
+    const std::int8_t* kind = P.kind.data();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      if (P.kind[i] != kFluid) continue;
-      const float u = P.u[i], v = P.v[i];
-      P.x[i] += dt * u + 0.5 * dt * dt * P.ax[i];
-      P.y[i] += dt * v + 0.5 * dt * dt * P.ay[i];
-      P.u[i] = (euler ? u : P.u0[i]) + f * P.ax[i];
-      P.v[i] = (euler ? v : P.v0[i]) + f * P.ay[i];
-      P.u0[i] = u, P.v0[i] = v;
+      x0[i] = x[i], y0[i] = y[i];
+      const bool fluid = kind[i] == kFluid;
+      if (fluid) {
+        const float ui = u[i], vi = v[i];
+        x[i] += dt * ui + 0.5 * dt * dt * ax[i];
+        y[i] += dt * vi + 0.5 * dt * dt * ay[i];
+        u[i] = (euler ? ui : u0[i]) + f * ax[i];
+        v[i] = (euler ? vi : v0[i]) + f * ay[i];
+        u0[i] = ui, v0[i] = vi;
+      }
+      const float base = euler ? rho[i] : rho_0[i];
+      rho_0[i] = rho[i];
+      rho[i] = new_density(base, f, drho[i], fluid, r0);
     }
-    P.rho0 = P.rho;
-    update_density(P, rho_prev, f, rho0_);
     walls(P, t + dt);
   }
 
