@@ -265,6 +265,50 @@ def test_same_case_same_threads_identical_results(tmp_path: Path) -> None:
                     )
 
 
+# ---- overtopping: exactly zero above the run-up ---------------------------------------------
+
+
+def test_no_overtopping_of_a_crest_above_the_run_up(tmp_path: Path) -> None:
+    """A solitary wave (H/d = 0.3) on a 1:9.31 beach that ends in a crest 0.5 d above still
+    water: the run-up stays below the crest, so the overtopped volume is exactly 0 at every
+    sample (benchmarks/stability: the same at d/dp = 6, and finite volumes for a crest at
+    still-water level)."""
+    d, H, dp, rc = 0.1, 0.03, 0.02, 0.05
+    k = (3 * H / (4 * d * d * (d + H))) ** 0.5
+    half = float(np.arccosh(20**0.5)) / k
+    x_left, x_crest = -2 * half - dp / 2, (d + rc) * 9.31
+    case = {
+        "case": {"name": "crest_above_runup"},
+        "fluid": {"region": [{"level": d, "x": [x_left, d * 9.31]}]},
+        "resolution": {"dp": dp},
+        "domain": {"x": [x_left - 4 * dp, x_crest + 2 * d + 2 * dp], "y": [-4 * dp, 0.3]},
+        "wall": [
+            {
+                "points": [
+                    [x_left, 2 * d],
+                    [x_left, 0.0],
+                    [0.0, 0.0],
+                    [x_crest, d + rc],
+                    [x_crest + 2 * d, d + rc],
+                ]
+            }
+        ],
+        "wave": {"type": "solitary", "height": H, "crest_x": -half},
+        "measure": {
+            "overtopping": {"x": x_crest},
+            "runup": {"slope": [[0.0, 0.0], [x_crest, d + rc]]},
+        },
+        "run": {"end_time": 2.2, "output_interval": 0.22, "threads": 1},
+    }
+    run = overtop.simulate(case, output=tmp_path / "crest.h5")
+    assert run.complete
+    assert run.runup_max < rc
+    v = run.series["overtopping_volume"]
+    assert len(v) > 100 and np.all(v == 0.0)
+    assert run.attrs["overtopped_volume"] == 0.0
+    assert run.series["n_retired"][-1] == 0
+
+
 # ---- output: existing, not writable, disk full ----------------------------------------------
 
 
@@ -357,6 +401,39 @@ def test_disk_full_during_the_run_fails_cleanly(tmp_path: Path) -> None:
             except (OSError, RuntimeError, KeyError):
                 complete = 0  # unreadable: not presented as complete either
             assert complete == 0
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="RLIMIT_FSIZE, Linux")
+@pytest.mark.xfail(
+    strict=True,
+    reason="output/hdf5_writer.cpp: after a failed write H5Fclose fails and leaves the file id "
+    "open; HDF5's exit handler (H5_term_library -> H5F__close_cb) then segfaults, so a Python "
+    "process that caught the OutputError dies at exit (overtop-run avoids it with _Exit)",
+)
+def test_disk_full_in_python_raises_output_error_and_exits_cleanly(tmp_path: Path) -> None:
+    case = _write_case(tmp_path, _tank(end_time=0.2, output_interval=0.01))
+    code = (
+        "import sys, overtop\n"
+        "try:\n"
+        "    overtop.simulate(sys.argv[1], output=sys.argv[2])\n"
+        "except overtop.OutputError as e:\n"
+        "    print('OutputError', e)\n"
+    )
+
+    def limit_file_size() -> None:
+        resource.setrlimit(resource.RLIMIT_FSIZE, (60_000, 60_000))
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+
+    p = subprocess.run(
+        [sys.executable, "-c", code, str(case), str(tmp_path / "full.h5")],
+        capture_output=True,
+        text=True,
+        check=False,
+        timeout=120,
+        preexec_fn=limit_file_size,
+    )
+    assert "OutputError" in p.stdout
+    assert p.returncode == 0, f"exit status {p.returncode}"
 
 
 # ---- memory and absurd values ---------------------------------------------------------------
