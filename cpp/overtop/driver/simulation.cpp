@@ -231,6 +231,8 @@ std::string Simulation::physics_description() const {
 }
 
 void Simulation::sort_and_bin() {
+  // Memory is part of the budget: no more than a quarter of spare room in the particle arrays.
+  if (P_.capacity() > P_.size() + P_.size() / 4) P_.shrink_to_fit(), permute_scratch_ = {};
   // Counting sort by cell, cells numbered along the domain's shorter side (a neighbour-list
   // segment then looks ahead less far); the bin's cell ranges describe the reordered particles.
   P_.permute_state(cells_->bin(P_.x, P_.y, CellList::Order::ShortLines), permute_scratch_);

@@ -47,8 +47,8 @@ void NeighbourList::build(const CellList& cells, const std::vector<double>& x,
       std::size_t candidates = 0;
       cells.for_each_forward_range(i, reach,
                                    [&](std::size_t b, std::size_t e) { candidates += e - b; });
-      if (g.index.size() < count + candidates)
-        g.index.resize(std::max(count + candidates, 2 * g.index.size()));
+      if (g.index.size() < count + candidates)  // grow by a quarter: memory is the budget here
+        g.index.resize(std::max(count + candidates, g.index.size() + g.index.size() / 4));
       std::uint32_t* out = g.index.data();
       const std::size_t first = count;
       cells.for_each_forward_range(i, reach, [&](std::size_t b, std::size_t e) {

@@ -66,6 +66,10 @@ void Particles::compact(const std::vector<char>& keep) {
   });
 }
 
+void Particles::shrink_to_fit() {
+  for_each_array(*this, [](auto& a) { a.shrink_to_fit(); });
+}
+
 void Particles::save_start() { x0 = x, y0 = y, u0 = u, v0 = v, rho0 = rho; }
 
 }  // namespace overtop

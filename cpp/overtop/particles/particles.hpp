@@ -35,6 +35,8 @@ struct Particles {
   std::vector<float> u0, v0, rho0;
 
   std::size_t size() const { return x.size(); }
+  /// Particles the arrays have room for.
+  std::size_t capacity() const { return x.capacity(); }
   bool is_fluid(std::size_t i) const { return kind[i] == static_cast<std::int8_t>(Kind::Fluid); }
 
   void resize(std::size_t n);
@@ -50,6 +52,8 @@ struct Particles {
   void permute_state(const std::vector<std::uint32_t>& order, PermuteScratch& scratch);
   /// Keeps only the particles with keep[i] != 0, preserving order.
   void compact(const std::vector<char>& keep);
+  /// Frees the arrays' room beyond their size (left by push_back's growth, or by retirements).
+  void shrink_to_fit();
   /// Saves the state at the start of a step.
   void save_start();
 };
