@@ -19,4 +19,8 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tomlplusplus REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
+if(OVERTOP_BUILD_TESTS)
+  enable_testing()  # here, so that ctest finds the tests from the top of the build tree
+endif()
+
 add_subdirectory(cpp)

@@ -38,7 +38,6 @@ if(SKBUILD)
 endif()
 
 if(OVERTOP_BUILD_TESTS)
-  enable_testing()
   file(GLOB OVERTOP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.cpp)
   add_executable(overtop_tests tests/main.cpp ${OVERTOP_TEST_SOURCES})
   target_link_libraries(overtop_tests PRIVATE overtop_engine)

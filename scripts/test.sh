@@ -8,7 +8,7 @@ bash scripts/setup.sh
 
 cmake -S . -B build/tests -G Ninja -DOVERTOP_BUILD_TESTS=ON -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build/tests --target overtop_tests
-ctest --test-dir build/tests --output-on-failure
+ctest --test-dir build/tests --output-on-failure --no-tests=error
 
 ruff check python tests benchmarks
 python3 -m pytest -m "not slow" "$@"
