@@ -460,22 +460,37 @@ def test_memory_estimate_refuses_a_case_too_big_for_the_machine(
 
 
 def _mem_available() -> float | None:
+    """MemAvailable, or less where a cgroup limits this process (as the parser reads them)."""
+    avail = None
     try:
         for line in Path("/proc/meminfo").read_text().splitlines():
             if line.startswith("MemAvailable:"):
-                return float(line.split()[1]) * 1024
+                avail = float(line.split()[1]) * 1024
     except OSError:
-        pass
-    return None
+        return None
+    for limit, usage in (
+        ("/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory.current"),
+        (
+            "/sys/fs/cgroup/memory/memory.limit_in_bytes",
+            "/sys/fs/cgroup/memory/memory.usage_in_bytes",
+        ),
+    ):
+        try:
+            lim, use = float(Path(limit).read_text()), float(Path(usage).read_text())
+        except (OSError, ValueError):
+            continue
+        if 0 < lim < 1e18 and avail is not None:
+            avail = min(avail, max(0.0, lim - use))
+    return avail
 
 
 def test_memory_estimate_uses_the_machine_by_default(monkeypatch: pytest.MonkeyPatch) -> None:
     """Without OVERTOP_MEMORY_GB the limit is the memory available (MemAvailable, or a cgroup's
-    limit): a case of 4.4e7 particles (~11 GB by the estimate) passes where that much is free
-    and is refused where it is not."""
+    limit): a case of 4.45e7 particles (19.3 GB by the estimate, 431 B each) passes where that
+    much is free and is refused where it is not."""
     monkeypatch.delenv("OVERTOP_MEMORY_GB", raising=False)
     avail = _mem_available()
-    if avail is None or 9e9 < avail < 14e9:
+    if avail is None or 18.5e9 < avail < 20e9:
         pytest.skip("no MemAvailable, or too close to the estimate to tell")
     case = {
         "case": {"name": "machine"},
@@ -485,7 +500,7 @@ def test_memory_estimate_uses_the_machine_by_default(monkeypatch: pytest.MonkeyP
         "wall": [{"points": [[0.0, 1.0], [0.0, 0.0], [1.0, 0.0], [1.0, 1.0]]}],
         "run": {"end_time": 1e-3, "output_interval": 1e-3},
     }
-    if avail >= 14e9:
+    if avail >= 20e9:
         overtop.validate(case)
     else:
         with pytest.raises(overtop.CaseError, match="needs an estimated .* GB of memory"):

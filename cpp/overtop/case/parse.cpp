@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "overtop/case/parameters.hpp"
+#include "overtop/kernels/kernels.hpp"
 
 namespace overtop {
 namespace {
@@ -33,13 +34,17 @@ constexpr std::size_t kMaxKeyParts = 64;  // a.b.c...: toml++ recurses once per 
 constexpr double kMaxSoundSpeed = 1e4;    // m/s: numerics.c0 above this is refused
 
 // Memory a run needs, for the check against the memory available (docs/robustness.md).
-// Measured: the peak resident memory of overtop-run grows by about 150 B per particle (a still
-// tank of 0.25 M and 1.0 M particles, 2 threads: 47.9 MB and 159.3 MB peak, i.e. 151 B/particle
-// and about 10 MB for the program). Per particle the engine holds 85 B of state (particles.hpp),
-// the sort order and cell index (12 B), the rest positions by id (8 B), the scene builder's
-// lattice (24 B, during the build) and vector growth; 256 B covers the worst case of a vector
-// that has just doubled its capacity.
+// Measured on a still tank of 0.25 M and 1.0 M particles (2 threads): the peak resident memory of
+// overtop-run grows by 151 B per particle with the engine of 422b4db (cell ranges, no lists), by
+// 270 B with the neighbour lists of e08c318 (79 MB and 278 MB). Per particle the engine holds
+// ~85 B of state (particles.hpp), the sort order and cell index, the rest positions by id, the
+// list's reference positions (16 B) and offsets, and during the build the fill lattice; 256 B
+// covers that with a vector that has just doubled its capacity. The neighbour list adds 4 B per
+// stored pair, each pair stored once: half the neighbours within the support and a skin (taken
+// as 1.1 x the support), twice over for buffer growth.
 constexpr double kBytesPerParticle = 256.0;
+constexpr double kBytesPerListEntry = 4.0;
+constexpr double kListSkinFactor = 1.1;
 constexpr double kBytesPerCell = 16.0;  // the cell list's start offsets and their working copy
 constexpr double kBaseBytes = 64e6;     // the program, HDF5 and OpenMP, with room to spare
 
@@ -829,14 +834,19 @@ void check_resources(const Case& c) {
     const double cell = 2.0 * c.numerics.coefh * std::sqrt(2.0) * c.dp;
     cells = ((width + 4.0 * cell) / cell + 1.0) * ((height + 4.0 * cell) / cell + 1.0);
   }
-  const double bytes = kBaseBytes + particles * kBytesPerParticle + cells * kBytesPerCell;
+  const double reach = kListSkinFactor * kernels::support_factor(c.numerics.kernel) *
+                       c.numerics.coefh * std::sqrt(2.0);  // list radius in dp
+  const double half_neighbours = 0.5 * 3.14159265358979 * reach * reach;
+  const double per_particle = kBytesPerParticle + 2.0 * kBytesPerListEntry * half_neighbours;
+  const double bytes = kBaseBytes + particles * per_particle + cells * kBytesPerCell;
   std::string source;
   const double available = available_memory(source);
   if (bytes > available) {
     std::ostringstream s;
     s << "dp = " << num(c.dp) << " m needs an estimated " << gigabytes(bytes) << " of memory ("
-      << count.str() << " x " << kBytesPerParticle << " B, and the neighbour grid), more than the "
-      << gigabytes(available) << " available (" << source << ")";
+      << count.str() << " x " << std::lround(per_particle)
+      << " B with the neighbour list, and the cell grid), more than the " << gigabytes(available)
+      << " available (" << source << ")";
     throw CaseError("resolution.dp", s.str());
   }
   const double snapshots = c.run.end_time / c.run.output_interval;
