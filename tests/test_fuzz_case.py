@@ -23,6 +23,7 @@ import copy
 import json
 import math
 import os
+import subprocess
 import sys
 import tomllib
 import warnings
@@ -170,14 +171,19 @@ leaf = st.one_of(
     st.text(max_size=8),
     st.booleans(),
 )
-values = st.recursive(
-    leaf,
-    lambda inner: st.one_of(
+
+
+def _nested(inner: st.SearchStrategy[Any]) -> st.SearchStrategy[Any]:
+    return st.one_of(
+        inner,
         st.lists(inner, max_size=4),
         st.dictionaries(st.text(max_size=6), inner, max_size=3),
-    ),
-    max_leaves=12,
-)
+    )
+
+
+# two levels of lists and tables (not st.recursive: its check of the extend function reads the
+# source, and warns, an error here, when the file changes under a running suite)
+values = _nested(_nested(leaf))
 
 
 def _paths(doc: Any, prefix: tuple[Any, ...] = ()) -> Iterator[tuple[Any, ...]]:
@@ -469,3 +475,50 @@ def test_fuzz_long_mutated_cases(tally_report: None, doc: dict[str, Any]) -> Non
 @given(line_mutations())
 def test_fuzz_long_line_mutations(tally_report: None, text: str) -> None:
     check(text, build=True)
+
+
+# ---- found by the fuzzer outside the parser (strict xfails: they pass once fixed) -------------
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="bindings/bind_case.cpp put_value casts Python ints to int64_t: 2**70 raises "
+    "pybind11's RuntimeError instead of a CaseError at run.end_time",
+)
+def test_dict_door_huge_int_is_a_case_error() -> None:
+    doc = copy.deepcopy(SHIPPED_CASES["validation/hydrostatic_tank.toml"])
+    doc["run"]["end_time"] = 2**70
+    with pytest.raises(overtop.CaseError, match="run.end_time"):
+        overtop.validate(doc)
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="bindings/bind_case.cpp to_table recurses once per level: a dict nested 200 000 "
+    "deep overflows the C stack (segfault) instead of a CaseError",
+)
+def test_dict_door_deep_nesting_is_a_case_error() -> None:
+    code = (
+        "import overtop\n"
+        "d = 1\n"
+        "for _ in range(200_000):\n"
+        "    d = {'a': d}\n"
+        "try:\n"
+        "    overtop.validate({'case': d})\n"
+        "except overtop.CaseError:\n"
+        "    pass\n"
+    )
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, timeout=120, check=False)
+    assert p.returncode == 0, f"exit status {p.returncode}"
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="python/overtop/simulate.py _case_source reads a case file with read_text(utf-8): "
+    "invalid UTF-8 raises UnicodeDecodeError (overtop-run gives a CaseError at <toml>)",
+)
+def test_case_file_with_invalid_utf8_is_a_case_error(tmp_path: Path) -> None:
+    bad = tmp_path / "bad.toml"
+    bad.write_bytes(b'[case]\nname = "\xff\xfe"\n')
+    with pytest.raises(overtop.CaseError):
+        overtop.validate(bad)
