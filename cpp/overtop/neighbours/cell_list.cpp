@@ -45,11 +45,11 @@ const std::vector<std::uint32_t>& CellList::bin(const std::vector<double>& x,
   cell_of_.resize(n);
   order_.resize(n);
   sorted_cell_.resize(n);
+  std::uint32_t* cell = cell_of_.data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) cell[i] = static_cast<std::uint32_t>(cell_index(x[i], y[i]));
   std::fill(start_.begin(), start_.end(), 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    cell_of_[i] = static_cast<std::uint32_t>(cell_index(x[i], y[i]));
-    ++start_[cell_of_[i] + 1];
-  }
+  for (std::size_t i = 0; i < n; ++i) ++start_[cell[i] + 1];
   for (std::size_t c = 0; c < ncell; ++c) start_[c + 1] += start_[c];
   // Counting sort, stable: particles keep their relative order inside a cell.
   next_.assign(start_.begin(), start_.end() - 1);

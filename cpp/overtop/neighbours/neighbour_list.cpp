@@ -51,13 +51,20 @@ void NeighbourList::build(const CellList& cells, const std::vector<double>& x,
         g.index.resize(std::max(count + candidates, g.index.size() + g.index.size() / 4));
       std::uint32_t* out = g.index.data();
       const std::size_t first = count;
+      const bool any = all | fluid_i;  // else only fluid partners
       cells.for_each_forward_range(i, reach, [&](std::size_t b, std::size_t e) {
-        for (std::size_t j = b; j < e; ++j) {
-          const double dx = xi - px[j], dy = yi - py[j];
-          const bool fluid_j = pk[j] == 0;
-          const bool keep = (dx * dx + dy * dy < r2max) & (all | fluid_i | fluid_j);
-          out[count] = static_cast<std::uint32_t>(j) | (fluid_j ? 0u : kNotFluid);
-          count += keep;
+        if (any) {
+          for (std::size_t j = b; j < e; ++j) {
+            const double dx = xi - px[j], dy = yi - py[j];
+            out[count] = static_cast<std::uint32_t>(j) | (pk[j] != 0 ? kNotFluid : 0u);
+            count += dx * dx + dy * dy < r2max;
+          }
+        } else {
+          for (std::size_t j = b; j < e; ++j) {
+            const double dx = xi - px[j], dy = yi - py[j];
+            out[count] = static_cast<std::uint32_t>(j);
+            count += (dx * dx + dy * dy < r2max) & (pk[j] == 0);
+          }
         }
       });
       // Entries come in increasing index order: the last is the furthest ahead.

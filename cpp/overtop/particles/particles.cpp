@@ -42,6 +42,7 @@ void gather_into(std::vector<T>& a, const std::vector<I>& order, std::vector<T>&
   const T* src = a.data();
   T* dst = scratch.data();
   const I* o = order.data();
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) dst[i] = src[o[i]];
   a.swap(scratch);
 }
