@@ -133,4 +133,6 @@ def test_froude_similarity(name: str, H: float, s: float, u: float, hr: float, r
     scaled = quiet(lambda: f(lam * H, math.sqrt(lam) * T, np.array([lam * rc * H]), cot,
                              lam * hr * H))
     power = 2.0 if name == "PeregrineWilliams" else 1.5
-    np.testing.assert_allclose(scaled, base * lam**power, rtol=1e-9, atol=1e-300)
+    # Exact in exact arithmetic; near zero freeboard some methods subtract nearly equal terms,
+    # which costs up to ~1e-6 relative in float64. A dimensional error would be off by lam^k.
+    np.testing.assert_allclose(scaled, base * lam**power, rtol=1e-5, atol=1e-300)
