@@ -231,6 +231,9 @@ std::string Simulation::physics_description() const {
 }
 
 void Simulation::sort_and_bin() {
+  // While the interaction's neighbour list still covers the next step, the binning (and so the
+  // particle order) is kept: the sort and the list are redone every few steps (a Verlet list).
+  if (interaction_ && !interaction_->wants_binning(P_, *cells_)) return;
   // Memory is part of the budget: no more than a quarter of spare room in the particle arrays.
   if (P_.capacity() > P_.size() + P_.size() / 4) P_.shrink_to_fit(), permute_scratch_ = {};
   // Counting sort by cell, cells numbered along the domain's shorter side (a neighbour-list

@@ -4,6 +4,12 @@
 // numbered line by line (rows of constant y by default), so the particles of the three cells of
 // a line next to each other are one contiguous index range: a neighbour query visits three
 // ranges, and memory is read in order.
+//
+// The ranges describe the points as they were binned. Once they have moved (the simulation
+// re-bins only every few steps, when its neighbour list asks), a query of radius r around a point
+// still finds every point within r as long as r plus the largest displacement since the binning
+// is at most cell_size(); the simulation keeps that displacement below half the list's skin, a
+// few per cent of the kernel support.
 #pragma once
 
 #include <cstddef>

@@ -75,18 +75,6 @@ void NeighbourList::build(const CellList& cells, const std::vector<double>& x,
   }
 }
 
-double NeighbourList::max_displacement2(const std::vector<double>& x,
-                                        const std::vector<double>& y) const {
-  double m = 0.0;
-  const std::size_t n = std::min(n_, x.size());
-#pragma omp parallel for schedule(static) reduction(max : m)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double dx = x[i] - x_ref_[i], dy = y[i] - y_ref_[i];
-    m = std::max(m, dx * dx + dy * dy);
-  }
-  return m;
-}
-
 std::size_t NeighbourList::pairs() const {
   std::size_t e = 0;
   for (const auto& g : seg_) e += g.start.empty() ? 0 : g.start.back();

@@ -8,7 +8,7 @@
 // reused from step to step: no allocation once warm). The segments depend on the particle count
 // only, so that loops over them give the same sums on any number of threads. A skin (radius =
 // support + skin) keeps the list valid while no particle has moved more than skin / 2 since it
-// was built; the caller checks that (max_displacement2) and rebuilds otherwise.
+// was built; the caller checks that (from x_ref, y_ref) and rebuilds otherwise.
 #pragma once
 
 #include <cstddef>
@@ -33,12 +33,9 @@ class NeighbourList {
   /// For every point i, the j > i with |x_i - x_j| < radius, in index order. The points must be
   /// in the order of the cells' last binning; `reach` is the number of cells searched on each
   /// side around the cell a point was binned into (1 when radius <= the cell side and the points
-  /// have not moved since). Remembers the positions for max_displacement2.
+  /// have not moved since). Remembers the positions (x_ref, y_ref).
   void build(const CellList& cells, const std::vector<double>& x, const std::vector<double>& y,
              const std::vector<std::int8_t>& kind, double radius, Pairs which, int reach = 1);
-
-  /// Largest squared distance a point has moved since build (m^2).
-  double max_displacement2(const std::vector<double>& x, const std::vector<double>& y) const;
 
   struct Segment {
     std::size_t first = 0, last = 0;   // particles [first, last)
@@ -47,6 +44,9 @@ class NeighbourList {
     std::vector<std::uint32_t> index;  // neighbour entries
   };
   const std::vector<Segment>& segments() const { return seg_; }
+  /// The positions at the build (m).
+  const double* x_ref() const { return x_ref_.data(); }
+  const double* y_ref() const { return y_ref_.data(); }
   std::size_t size() const { return n_; }
   double radius() const { return radius_; }
   /// Stored pairs (each once).

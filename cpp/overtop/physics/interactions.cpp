@@ -21,8 +21,6 @@ struct has_apply_wall : std::false_type {};
 template <class V>
 struct has_apply_wall<V, std::void_t<decltype(&V::apply_wall)>> : std::true_type {};
 
-constexpr double kMinSkin = 0.005;  // smallest neighbour-list skin, fraction of the support
-
 /// The pair seen from j: separation and velocity difference reversed, densities swapped.
 /// (Field by field: a copy of the whole struct would keep the loops from vectorising.)
 inline terms::Pair reversed(const terms::Pair& q) {
@@ -75,7 +73,7 @@ inline void viscosity(const terms::Pair& q, const terms::Constants& k, bool wall
 /// to some pairs only is selected), the wall flag comes with the index, the constants are
 /// private copies, and the j's of one list are distinct, so the j-side additions do not collide.
 template <class Shape, class Viscosity, class Diffusion, class Wall>
-InteractionStats pair_loop(Particles& P, const Interaction::Work& w) {
+Interaction::Result pair_loop(Particles& P, const Interaction::Work& w) {
   const kernels::Kernel<Shape> kernel(w.h);
   const terms::Constants k = w.k;
   const double* x = P.x.data();
@@ -87,6 +85,8 @@ InteractionStats pair_loop(Particles& P, const Interaction::Work& w) {
   const float* wnx = P.nx.data();
   const float* wny = P.ny.data();
   const float* pr = w.prho2;
+  const double* x_ref = w.list->x_ref();
+  const double* y_ref = w.list->y_ref();
   constexpr std::int8_t kFluid = static_cast<std::int8_t>(Kind::Fluid);
   constexpr std::uint32_t kIndex = NeighbourList::kIndex, kNotFluid = NeighbourList::kNotFluid;
   const auto& segments = w.list->segments();
@@ -98,7 +98,8 @@ InteractionStats pair_loop(Particles& P, const Interaction::Work& w) {
   scratch.resize(static_cast<std::size_t>(omp_get_max_threads()));
 
   float max_visc = 0.0f;
-#pragma omp parallel firstprivate(kernel, k) reduction(max : max_visc)
+  double moved2 = 0.0;  // the largest squared displacement since the list was built
+#pragma omp parallel firstprivate(kernel, k) reduction(max : max_visc, moved2)
   {
     Interaction::Sums& J = scratch[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp for schedule(dynamic, 1)
@@ -121,11 +122,14 @@ InteractionStats pair_loop(Particles& P, const Interaction::Work& w) {
       float* const bd = S.dr.data();
       const std::size_t o = g.first;
       float seg_vmax = 0.0f;
+      double seg_moved2 = 0.0;
       for (std::size_t i = g.first; i < g.last; ++i) {
         const std::uint32_t* nb = g.index.data() + g.start[i - o];
         const std::size_t count = g.start[i - o + 1] - g.start[i - o];
         const double xi = x[i], yi = y[i];
         const float ui = u[i], vi = v[i], rhoi = rho[i], pri = pr[i];
+        const double mx = xi - x_ref[i], my = yi - y_ref[i];
+        seg_moved2 = std::max(seg_moved2, mx * mx + my * my);
         float ax = 0.0f, ay = 0.0f, dr = 0.0f, vmax = 0.0f;
         if (kind[i] == kFluid) {
 #pragma omp simd reduction(+ : ax, ay, dr) reduction(max : vmax)
@@ -226,6 +230,7 @@ InteractionStats pair_loop(Particles& P, const Interaction::Work& w) {
         seg_vmax = std::max(seg_vmax, vmax);
       }
       max_visc = std::max(max_visc, seg_vmax);
+      moved2 = std::max(moved2, seg_moved2);
     }
   }
 
@@ -263,7 +268,7 @@ InteractionStats pair_loop(Particles& P, const Interaction::Work& w) {
       out_dr[i] = dr;
     }
   }
-  return {std::sqrt(max_accel2), max_visc};
+  return {{std::sqrt(max_accel2), max_visc}, moved2};
 }
 
 template <class Shape, class Viscosity, class Diffusion>
@@ -315,46 +320,43 @@ Interaction::Interaction(const Numerics& numerics, double h, const terms::Consta
   pairs_ = NeighbourList::Pairs::WithFluid;
 }
 
-void Interaction::update_list(const Particles& P, const CellList& cells) {
+void Interaction::build_list(const Particles& P, const CellList& cells) {
+  const bool fresh = !(have_list_ && list_stamp_ == cells.stamp() && list_.size() == P.size());
   // The list reaches a little beyond the support, so that the float distance test of the pair
   // loop never meets a pair the list's double test left out.
   const double exact = support_ * (1.0 + 1e-5);
-  if (have_list_ && list_stamp_ == cells.stamp() && list_.size() == P.size()) {
-    ++evaluations_since_bin_;
-    // Same binning: still valid if no particle moved more than half the skin since the build
-    // (then every pair now inside the support was inside support + skin).
-    const double moved = std::sqrt(list_.max_displacement2(P.x, P.y));
-    max_moved_ = std::max(max_moved_, moved);
-    if (2.0 * moved <= list_.radius() - exact) return;
-    // Moved too far: rebuild from the same cells, searching as many cells around as the
-    // displacement since the binning requires (exact, and rare).
-    drift_ += moved;
-    const double skin = std::max(list_.radius() - exact, 4.0 * moved);
+  if (fresh) {  // just binned: the skin is the room the cells leave beyond the support
+    list_.build(cells, P.x, P.y, P.kind, exact + std::max(0.0, cells.cell_size() - exact), pairs_);
+    list_stamp_ = cells.stamp();
+    have_list_ = true;
+    drift_ = 0.0;
+    growth_previous_ = std::max(growth_previous_, growth_), growth_ = 0.0, moved_ = 0.0;
+  } else {
+    // Rebuilt from the same cells after a particle moved more than half the skin: as many
+    // cells around as the displacement since the binning requires (exact, and rare).
+    drift_ += moved_;
+    const double skin = std::max(list_.radius() - exact, 4.0 * moved_);
     const int reach =
         static_cast<int>(std::ceil((exact + skin + 2.0 * drift_) / cells.cell_size()));
     list_.build(cells, P.x, P.y, P.kind, exact + skin, pairs_, std::max(1, reach));
-    ++lists_built_;
-    return;
+    moved_ = 0.0;
   }
-  // Freshly binned. A skin is worth its extra pairs only if the list serves more than one
-  // evaluation (the symplectic corrector); it is sized from the largest displacement seen at a
-  // reuse (x 4: two particles approaching each other, and a margin of 2), within the room the
-  // cells leave beyond the support.
-  const bool reused = !have_list_ || evaluations_since_bin_ > 1;
-  const double room = std::max(0.0, cells.cell_size() - exact);
-  const double wanted = have_list_ ? std::max(4.0 * max_moved_, kMinSkin * support_) : room;
-  const double skin = reused ? std::min(room, wanted) : 0.0;
-  list_.build(cells, P.x, P.y, P.kind, exact + skin, pairs_);
-  list_stamp_ = cells.stamp();
-  have_list_ = true;
   ++lists_built_;
-  evaluations_since_bin_ = 1;
-  drift_ = 0.0;
-  max_moved_ = 0.0;
+}
+
+bool Interaction::wants_binning(const Particles& P, const CellList& cells) const {
+  if (!have_list_ || list_stamp_ != cells.stamp() || list_.size() != P.size() || drift_ > 0.0)
+    return true;
+  // Keep the list for another step if, at the pace seen between evaluations, no particle will
+  // have moved half the skin by the end of it (3 evaluations ahead: a margin; the pair loop
+  // checks every evaluation anyway, and rebuilds exactly when one has).
+  const double skin = list_.radius() - support_ * (1.0 + 1e-5);
+  return 2.0 * (moved_ + 3.0 * std::max(growth_, growth_previous_)) > skin;
 }
 
 InteractionStats Interaction::compute(Particles& P, const CellList& cells) {
-  update_list(P, cells);
+  if (!(have_list_ && list_stamp_ == cells.stamp() && list_.size() == P.size()))
+    build_list(P, cells);
   const std::size_t n = P.size();
   prho2_.resize(n);
   // p / rho^2 per particle, so the pair loop does no division for the pressure term.
@@ -364,7 +366,21 @@ InteractionStats Interaction::compute(Particles& P, const CellList& cells) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) pr[i] = p[i] / (rho[i] * rho[i]);
   ++evaluations_;
-  return fn_(P, Work{&list_, prho2_.data(), h_, k_, &sums_, &scratch_});
+  const Work work{&list_, prho2_.data(), h_, k_, &sums_, &scratch_};
+  Result r = fn_(P, work);
+  // Valid if no particle moved more than half the skin since the list was built: then every
+  // pair now inside the support was inside support + skin. Otherwise rebuild and redo.
+  const double moved = std::sqrt(r.moved2), skin = list_.radius() - support_ * (1.0 + 1e-5);
+  if (2.0 * moved > skin) {
+    moved_ = moved;
+    build_list(P, cells);
+    ++evaluations_;
+    r = fn_(P, work);
+  } else {
+    growth_ = std::max(growth_, moved - moved_);
+    moved_ = moved;
+  }
+  return r.stats;
 }
 
 }  // namespace overtop

@@ -25,7 +25,9 @@ struct InteractionStats {
 ///
 /// The pairs come from a neighbour list (neighbours/neighbour_list.hpp) that compute builds from
 /// the cell list when the cells have been re-binned since its last call, and reuses otherwise
-/// (the symplectic corrector's evaluation) while no particle has moved more than half the skin.
+/// (the symplectic corrector's evaluation, and later steps while wants_binning is false) as long
+/// as no particle has moved more than half the skin: checked in every evaluation, which is
+/// rebuilt and redone when one has.
 class Interaction {
  public:
   Interaction(const Numerics& numerics, double h, const terms::Constants& constants);
@@ -51,10 +53,21 @@ class Interaction {
     std::vector<Sums>* sums;     // one per list segment, reused
     std::vector<Sums>* scratch;  // one per thread, reused
   };
-  using Fn = InteractionStats (*)(Particles&, const Work&);
+  /// What an instantiation of the pair loop returns.
+  struct Result {
+    InteractionStats stats;
+    double moved2;  // largest squared displacement of a particle since the list was built, m^2
+  };
+  using Fn = Result (*)(Particles&, const Work&);
+
+  /// Whether the particles should be re-binned before the next step: the neighbour list no
+  /// longer fits the binning or the particle count, or at the pace seen between evaluations it
+  /// would not cover another step's motion. While it does, the binning (and the particle order)
+  /// is kept and the list serves several steps (a Verlet list).
+  bool wants_binning(const Particles& P, const CellList& cells) const;
 
  private:
-  void update_list(const Particles& P, const CellList& cells);
+  void build_list(const Particles& P, const CellList& cells);
 
   Fn fn_;
   double h_, support_;
@@ -66,9 +79,10 @@ class Interaction {
   std::vector<Sums> sums_, scratch_;
   std::uint64_t list_stamp_ = 0;
   bool have_list_ = false;
-  int evaluations_since_bin_ = 0;
-  double max_moved_ = 0.0;  // largest displacement seen at a reuse check since the binning, m
-  double drift_ = 0.0;      // displacement bound accumulated over rebuilds since the binning, m
+  double moved_ = 0.0;  // largest displacement since the list was built, at the last evaluation
+  double growth_ = 0.0, growth_previous_ = 0.0;  // largest growth of moved_ per evaluation,
+                                                 // this binning and those before, m
+  double drift_ = 0.0;  // displacement bound accumulated over rebuilds since the binning, m
   std::uint64_t lists_built_ = 0, evaluations_ = 0;
 };
 
