@@ -2,20 +2,25 @@
 """Engine benchmark: µs per particle-step, neighbours per particle, phase split, peak memory.
 
 One command runs the suite and prints a table; --record appends it to benchmarks/RESULTS.md with
-the commit, CPU model, compiler, build flags and the load average (the numbers are wall-clock
-medians of --repeats runs, so a loaded machine shows up as spread; say so when recording).
+the commit, CPU model, compiler, build flags and the load average. Times are wall-clock medians of
+--repeats runs; on a shared machine say how loaded it was (the load average is recorded).
 
-    python3 benchmarks/run.py                      # default suite (a few minutes on 2 cores)
-    python3 benchmarks/run.py --quick              # dam break and beach at ~25k, 1 and 2 threads
-    python3 benchmarks/run.py --scaling            # beach at 10k ... 2M particles, 2 threads
-    python3 benchmarks/run.py --phases             # time split by phase (perf, or callgrind)
-    python3 benchmarks/run.py --exe /tmp/build-perf/cpp/overtop-run --record --note "..."
+    python3 benchmarks/run.py                   # dam break and beach at ~25k and ~100k, 1 and 2
+                                                # threads, then the beach from 10k to 2M particles
+    python3 benchmarks/run.py --quick           # only ~25k, 1 and 2 threads
+    python3 benchmarks/run.py --scaling         # only the beach from 10k to 2M, 2 threads
+    python3 benchmarks/run.py --phases          # time split by phase (perf cpu-clock samples)
+    python3 benchmarks/run.py --callgrind       # instructions per particle-step, 1 thread, by
+                                                # phase (deterministic: for before/after)
+    python3 benchmarks/run.py --exe old=/tmp/a/overtop-run --exe new=/tmp/b/overtop-run --quick
+                                                # several programs, runs interleaved
+    python3 benchmarks/run.py --record --note "what changed"
 
 Each case is generated (benchmarks/scenes.py) and run with the compiled program overtop-run for
-about --steps time steps from t = 0 (end_time = steps * dt_initial; variable dt may take a few
-more). The time is the run's own wall_time attribute (the time loop, its measures and the two
-snapshots; not the scene set-up), divided by steps * particles. Peak memory is the child's
-maximum resident set (getrusage), which includes the program and its libraries (~10 MB).
+about --steps time steps from t = 0 (end_time = steps * dt_initial; the variable dt may take a
+few more). The time is the run's own wall_time attribute (the time loop with its measures and
+the first and last snapshots, not the scene set-up) over steps * particles. Peak memory is the
+child's largest resident set (getrusage), the program and its libraries (~15 MB) included.
 """
 
 from __future__ import annotations
@@ -41,11 +46,15 @@ ROOT = HERE.parent
 sys.path.insert(0, str(HERE))
 import scenes  # noqa: E402
 
+SMALL, MEDIUM = 25_000, 100_000
+SCALING = [10_000, 100_000, 1_000_000, 2_000_000]
+
 # ---------------------------------------------------------------------------------- one run
 
 
 @dataclass
 class Result:
+    program: str
     scene: str
     n: int
     threads: int
@@ -53,7 +62,7 @@ class Result:
     us: float  # median µs per particle-step
     us_min: float
     us_max: float
-    neighbours: float  # j != i within the support, per particle (final state)
+    neighbours: float  # j != i within the support, per particle (last snapshot)
     peak_mb: float
     bytes_per_particle: float
 
@@ -92,38 +101,52 @@ def neighbours_per_particle(h5: Path) -> float:
     return 2.0 * len(pairs) / len(x)
 
 
-def bench(exe: str, scene: str, n: int, threads: int, steps: int, repeats: int,
-          work: Path) -> Result:
+def make_case(scene: str, n: int, work: Path) -> tuple[Path, float]:
+    """Writes the scene's TOML; returns its path and dt_initial."""
     case = scenes.SCENES[scene](n)
     toml = work / f"{scene}_{n}.toml"
-    toml.write_text(scenes.to_toml(case))
-    end = steps * dt_initial(case)
-    out = work / f"{scene}_{n}_{threads}.h5"
-    us, peak = [], 0
+    if not toml.exists():
+        toml.write_text(scenes.to_toml(case))
+    return toml, dt_initial(case)
+
+
+def bench(programs: dict[str, str], scene: str, n: int, threads: int, steps: int, repeats: int,
+          work: Path) -> list[Result]:
+    """Times every program on one case, the repeats interleaved (program A, B, A, B, ...)."""
+    toml, dt0 = make_case(scene, n, work)
+    us: dict[str, list[float]] = {p: [] for p in programs}
+    peak = dict.fromkeys(programs, 0)
+    attrs: dict[str, dict] = {}
     for _ in range(repeats):
-        attrs, rss = run_once(exe, toml, out, threads, end)
-        particle_steps = int(attrs["steps"]) * int(attrs["n_particles"])
-        us.append(1e6 * float(attrs["wall_time"]) / particle_steps)
-        peak = max(peak, rss)
-    nb = neighbours_per_particle(out)
-    npart = int(attrs["n_particles"])
-    return Result(scene, npart, threads, int(attrs["steps"]), statistics.median(us), min(us),
-                  max(us), nb, peak / 2**20, peak / npart)
+        for name, exe in programs.items():
+            out = work / f"{scene}_{n}_{threads}_{name}.h5"
+            attrs[name], rss = run_once(exe, toml, out, threads, steps * dt0)
+            particle_steps = int(attrs[name]["steps"]) * int(attrs[name]["n_particles"])
+            us[name].append(1e6 * float(attrs[name]["wall_time"]) / particle_steps)
+            peak[name] = max(peak[name], rss)
+    results = []
+    for name in programs:
+        npart = int(attrs[name]["n_particles"])
+        nb = neighbours_per_particle(work / f"{scene}_{n}_{threads}_{name}.h5")
+        results.append(Result(name, scene, npart, threads, int(attrs[name]["steps"]),
+                              statistics.median(us[name]), min(us[name]), max(us[name]), nb,
+                              peak[name] / 2**20, peak[name] / npart))
+    return results
 
 
 # ---------------------------------------------------------------------------------- phases
 
-# perf symbol (or DSO) patterns -> phase, first match wins.
+# Symbol (or library) patterns -> phase, first match wins.
 PHASES = [
-    ("neighbour search", r"CellList|Particles::permute|sort_and_bin|NeighbourList|build_list|"
-                         r"bin_and_sort"),
-    ("interactions", r"pair_loop|Interaction::|interact"),
+    ("neighbour search (bin, sort, list)", r"CellList|Particles::permute|sort_and_bin|"
+                                           r"NeighbourList|gather_into|build_list|wants_binning"),
+    ("interactions", r"pair_loop|Interaction::"),
     ("equation of state", r"equation_of_state|powf|__ieee754_pow|TaitEOS"),
     ("integration", r"Symplectic|Verlet|update_density|save_start|time_step|Integrator"),
     ("measures and checks", r"measures::|record_series|retire_and_check|crossing_volume|"
-                            r"surface_at|runup"),
+                            r"surface_at|runup|move_walls"),
     ("output", r"Hdf5Writer|H5|xdmf|write_snapshot|libhdf5|libz|libsz|deflate"),
-    ("OpenMP runtime (waits)", r"libgomp|GOMP|gomp_"),
+    ("OpenMP runtime (waits, barriers)", r"libgomp|GOMP|gomp_"),
 ]
 
 
@@ -135,6 +158,7 @@ def classify(symbol: str) -> str:
 
 
 def phases_perf(exe: str, toml: Path, out: Path, threads: int, end: float) -> dict[str, float]:
+    """Per-phase share of cpu-clock samples (self time by symbol)."""
     data = out.with_suffix(".perf")
     subprocess.run(["perf", "record", "-q", "-e", "cpu-clock", "-F", "2000", "-o", str(data), exe,
                     str(toml), "-o", str(out), "--overwrite", "-q", "--threads", str(threads),
@@ -145,21 +169,36 @@ def phases_perf(exe: str, toml: Path, out: Path, threads: int, end: float) -> di
                          check=True, capture_output=True, text=True).stdout
     split: dict[str, float] = {}
     for line in rep.splitlines():
-        m = re.match(r"\s*([\d.]+)%\s+(\S+)\s+\[.\]\s+(.*)", line)
-        if not m:
-            m = re.match(r"\s*([\d.]+)%\s+(\S+)\s+\[k\]\s+(.*)", line)
+        m = re.match(r"\s*([\d.]+)%\s+(\S+)\s+\[[.k]\]\s+(.*)", line)
         if m:
             phase = classify(m.group(2) + " " + m.group(3))
             split[phase] = split.get(phase, 0.0) + float(m.group(1))
     return split
 
 
-def phases(exe: str, scene: str, n: int, threads: int, steps: int, work: Path) -> dict[str, float]:
-    case = scenes.SCENES[scene](n)
-    toml = work / f"{scene}_{n}.toml"
-    toml.write_text(scenes.to_toml(case))
-    out = work / f"{scene}_{n}_phases.h5"
-    return phases_perf(exe, toml, out, threads, steps * dt_initial(case))
+def phases_callgrind(exe: str, toml: Path, out: Path, end: float) -> tuple[float, dict]:
+    """Instructions of Simulation::step at 1 thread (total, and self cost per phase)."""
+    data = out.with_suffix(".cg")
+    subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={data}",
+                    "--toggle-collect=overtop::Simulation::step()", exe, str(toml), "-o",
+                    str(out), "--overwrite", "-q", "--threads", "1", "--end-time", repr(end)],
+                   check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    rep = subprocess.run(["callgrind_annotate", str(data)], check=True, capture_output=True,
+                         text=True).stdout
+    total, split = 0.0, {}
+    for line in rep.splitlines():
+        m = re.match(r"\s*([\d,]+)\s+(?:\([^)]*\)\s+)?(.*)", line)
+        if not m or ":" not in m.group(2):
+            continue
+        ir = float(m.group(1).replace(",", ""))
+        if "PROGRAM TOTALS" in m.group(2):
+            total = ir
+            continue
+        phase = classify(m.group(2))
+        split[phase] = split.get(phase, 0.0) + ir
+    if total == 0.0:
+        total = sum(split.values())
+    return total, split
 
 
 # ---------------------------------------------------------------------------------- report
@@ -167,15 +206,6 @@ def phases(exe: str, scene: str, n: int, threads: int, steps: int, work: Path) -
 
 def build_info(exe: str) -> dict[str, str]:
     info: dict[str, str] = {}
-    info["commit"] = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short=12", "HEAD"],
-                                    capture_output=True, text=True).stdout.strip()
-    dirty = subprocess.run(["git", "-C", str(ROOT), "status", "--porcelain", "--", "cpp"],
-                           capture_output=True, text=True).stdout.strip()
-    if dirty:
-        info["commit"] += " (+ uncommitted changes under cpp/)"
-    lscpu = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
-    m = re.search(r"Model name:\s*(.*)", lscpu)
-    info["cpu"] = f"{m.group(1).strip() if m else platform.processor()}, {os.cpu_count()} cores"
     exe_path = Path(shutil.which(exe) or exe).resolve()
     cache = None
     for p in [exe_path.parent.parent / "CMakeCache.txt", exe_path.parent / "CMakeCache.txt",
@@ -183,15 +213,23 @@ def build_info(exe: str) -> dict[str, str]:
         if p.is_file():
             cache = p
             break
-    compiler, flags = "c++", ""
-    if cache:
-        text = cache.read_text()
-        get = lambda k: (re.search(rf"^{k}:\w+=(.*)$", text, re.M) or [None, ""])[1]  # noqa: E731
-        compiler = get("CMAKE_CXX_COMPILER") or compiler
-        native = get("OVERTOP_NATIVE").upper() in ("ON", "TRUE", "1")
-        flags = f"{get('CMAKE_CXX_FLAGS')} {get('CMAKE_CXX_FLAGS_RELEASE')} " + (
-            "-march=native" if native else "-march=x86-64-v2") + " -fopenmp"
-        info["build"] = str(cache.parent)
+    text = cache.read_text() if cache else ""
+
+    def get(key: str) -> str:
+        m = re.search(rf"^{key}:\w+=(.*)$", text, re.M)
+        return m.group(1) if m else ""
+
+    source = Path(get("CMAKE_HOME_DIRECTORY") or ROOT)  # the tree the program was built from
+    info["commit"] = subprocess.run(["git", "-C", str(source), "rev-parse", "--short=12", "HEAD"],
+                                    capture_output=True, text=True).stdout.strip()
+    dirty = subprocess.run(["git", "-C", str(source), "status", "--porcelain", "--", "cpp"],
+                           capture_output=True, text=True).stdout.strip()
+    if dirty:
+        info["commit"] += " + uncommitted changes under cpp/"
+    compiler = get("CMAKE_CXX_COMPILER") or "c++"
+    native = get("OVERTOP_NATIVE").upper() in ("ON", "TRUE", "1")
+    flags = f"{get('CMAKE_CXX_FLAGS')} {get('CMAKE_CXX_FLAGS_RELEASE')} " + (
+        "-march=native" if native else "-march=x86-64-v2") + " -fopenmp"
     ver = subprocess.run([compiler, "--version"], capture_output=True, text=True).stdout
     info["compiler"] = ver.splitlines()[0] if ver else compiler
     info["flags"] = " ".join(flags.split())
@@ -199,14 +237,20 @@ def build_info(exe: str) -> dict[str, str]:
     return info
 
 
+def cpu() -> str:
+    lscpu = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
+    m = re.search(r"Model name:\s*(.*)", lscpu)
+    return f"{m.group(1).strip() if m else platform.processor()}, {os.cpu_count()} cores"
+
+
 def table(results: list[Result]) -> str:
-    head = ("| scene | particles | threads | steps | µs/particle-step (median) | min–max "
-            "| neighbours/particle | peak MB | bytes/particle |\n"
-            "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n")
+    head = ("| program | scene | particles | threads | steps | µs/particle-step (median) "
+            "| min–max | neighbours/particle | peak MB | bytes/particle |\n"
+            "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n")
     rows = "".join(
-        f"| {r.scene} | {r.n} | {r.threads} | {r.steps} | {r.us:.3f} "
-        f"| {r.us_min:.3f}–{r.us_max:.3f} "
-        f"| {r.neighbours:.1f} | {r.peak_mb:.0f} | {r.bytes_per_particle:.0f} |\n"
+        f"| {r.program} | {r.scene} | {r.n} | {r.threads} | {r.steps} | {r.us:.3f} "
+        f"| {r.us_min:.3f}–{r.us_max:.3f} | {r.neighbours:.1f} | {r.peak_mb:.0f} "
+        f"| {r.bytes_per_particle:.0f} |\n"
         for r in results)
     return head + rows
 
@@ -214,20 +258,31 @@ def table(results: list[Result]) -> str:
 def speedups(results: list[Result]) -> str:
     lines = []
     for r1 in results:
-        if r1.threads != 1:
-            continue
         for r2 in results:
-            if r2.scene == r1.scene and r2.n == r1.n and r2.threads == 2:
-                lines.append(f"- {r1.scene} {r1.n}: 2 threads {r1.us / r2.us:.2f}x faster than 1")
+            if (r1.threads == 1 and r2.threads == 2 and r1.program == r2.program
+                    and r1.scene == r2.scene and r1.n == r2.n):
+                lines.append(f"- {r1.program}, {r1.scene} {r1.n}: 2 threads "
+                             f"{r1.us / r2.us:.2f}x faster than 1")
     return "\n".join(lines)
+
+
+def parse_programs(specs: list[str]) -> dict[str, str]:
+    programs = {}
+    for k, spec in enumerate(specs or ["overtop-run"]):
+        name, _, path = spec.rpartition("=")
+        programs[name or (Path(path).parent.parent.name if len(specs or []) > 1 else "engine")
+                 or f"program{k}"] = path
+    return programs
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    ap.add_argument("--exe", default="overtop-run", help="the overtop-run to time (default: PATH)")
+    ap.add_argument("--exe", action="append", help="[NAME=]PATH of an overtop-run to time; "
+                    "repeat to compare (default: overtop-run on PATH)")
     ap.add_argument("--quick", action="store_true", help="only the ~25k cases")
-    ap.add_argument("--scaling", action="store_true", help="beach at 10k to 2M particles")
+    ap.add_argument("--scaling", action="store_true", help="only the beach at 10k to 2M")
     ap.add_argument("--phases", action="store_true", help="only the phase split (perf)")
+    ap.add_argument("--callgrind", action="store_true", help="only instruction counts (1 thread)")
     ap.add_argument("--sizes", type=int, nargs="*", help="particle counts (override)")
     ap.add_argument("--scenes", nargs="*", default=["dam_break", "beach"])
     ap.add_argument("--threads", type=int, nargs="*", default=[1, 2])
@@ -237,50 +292,75 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--note", default="", help="a line for RESULTS.md (what changed)")
     a = ap.parse_args(argv)
 
-    info = build_info(a.exe)
+    programs = parse_programs(a.exe or [])
+    infos = {name: build_info(exe) for name, exe in programs.items()}
     load0 = os.getloadavg()
     results: list[Result] = []
     split: dict[str, dict[str, float]] = {}
+    counts: dict[str, float] = {}
     with tempfile.TemporaryDirectory(prefix="overtop-bench-") as tmp:
         work = Path(tmp)
-        if a.phases:
-            for scene in a.scenes:
-                for t in a.threads:
-                    split[f"{scene} {a.sizes[0] if a.sizes else 25000} ({t} thr)"] = phases(
-                        a.exe, scene, a.sizes[0] if a.sizes else 25000, t, a.steps, work)
+        if a.phases or a.callgrind:
+            n = (a.sizes or [SMALL])[0]
+            for name, exe in programs.items():
+                for scene in a.scenes:
+                    toml, dt0 = make_case(scene, n, work)
+                    out = work / f"{scene}_{n}_{name}_phases.h5"
+                    if a.callgrind:
+                        steps = min(a.steps, 60)
+                        total, sp = phases_callgrind(exe, toml, out, steps * dt0)
+                        with h5py.File(out, "r") as f:
+                            nsteps, npart = int(f.attrs["steps"]), int(f.attrs["n_particles"])
+                        key = f"{name}: {scene} {npart}, 1 thread, {nsteps}"
+                        counts[key] = total / (nsteps * npart)
+                        split[key + " steps (instructions)"] = {k: 100 * v / total
+                                                                for k, v in sp.items()}
+                    else:
+                        for t in a.threads:
+                            split[f"{name}: {scene} {n}, {t} thread(s) (cpu-clock samples)"] = (
+                                phases_perf(exe, toml, out, t, a.steps * dt0))
         else:
             if a.scaling:
-                plan = [("beach", n, 2) for n in (a.sizes or [10_000, 100_000, 1_000_000,
-                                                             2_000_000])]
+                plan = [("beach", n, 2) for n in (a.sizes or SCALING)]
             else:
-                sizes = a.sizes or ([25_000] if a.quick else [25_000, 100_000])
+                sizes = a.sizes or ([SMALL] if a.quick else [SMALL, MEDIUM])
                 plan = [(s, n, t) for s in a.scenes for n in sizes for t in a.threads]
+                if not (a.quick or a.sizes):
+                    plan += [("beach", n, 2) for n in SCALING if n not in sizes]
             for scene, n, t in plan:
                 big = n >= 500_000
                 steps = max(10, a.steps // 15) if big else a.steps
-                reps = 1 if big else a.repeats
-                r = bench(a.exe, scene, n, t, steps, reps, work)
-                results.append(r)
-                print(f"{r.scene:10s} n={r.n:8d} threads={r.threads} steps={r.steps:4d} "
-                      f"{r.us:.3f} µs/particle-step ({r.us_min:.3f}-{r.us_max:.3f}) "
-                      f"neighbours {r.neighbours:.1f} peak {r.peak_mb:.0f} MB "
-                      f"({r.bytes_per_particle:.0f} B/particle)", flush=True)
+                for r in bench(programs, scene, n, t, steps, 1 if big else a.repeats, work):
+                    results.append(r)
+                    print(f"{r.program:10s} {r.scene:10s} n={r.n:8d} threads={r.threads} "
+                          f"steps={r.steps:4d} {r.us:.3f} µs/particle-step "
+                          f"({r.us_min:.3f}-{r.us_max:.3f}) neighbours {r.neighbours:.1f} "
+                          f"peak {r.peak_mb:.0f} MB ({r.bytes_per_particle:.0f} B/particle)",
+                          flush=True)
     load1 = os.getloadavg()
 
     stamp = _dt.datetime.now().strftime("%Y-%m-%d %H:%M")
-    lines = [f"## {stamp} — {info['commit']}", ""]
+    first = next(iter(infos.values()))
+    lines = [f"## {stamp} — {first['commit']}", ""]
     if a.note:
         lines += [a.note, ""]
-    lines += [f"- machine: {info['cpu']}; load average {load0[0]:.2f} before, {load1[0]:.2f} after",
-              f"- compiler: {info['compiler']}; flags: {info['flags']}",
-              f"- program: {info['exe']}",
-              f"- {a.repeats} repeats (1 above 500k particles), median; "
-              f"~{a.steps} steps from t = 0",
-              ""]
+    lines += [f"- machine: {cpu()}; load average {load0[0]:.2f} before, {load1[0]:.2f} after "
+              "(other work shares the machine: read min-max as the noise)"]
+    for name, info in infos.items():
+        lines.append(f"- {name}: {info['exe']} ({info['commit']}); {info['compiler']}; "
+                     f"{info['flags']}")
     if results:
+        lines += [f"- {a.repeats} repeats interleaved (1 above 500k particles), median; "
+                  f"~{a.steps} steps from t = 0 (~{max(10, a.steps // 15)} above 500k)", ""]
         lines += [table(results), speedups(results), ""]
+    else:
+        lines.append("")
+    for key, ir in counts.items():
+        lines.append(f"- {key} steps: {ir:.0f} instructions per particle-step")
+    if counts:
+        lines.append("")
     for name, sp in split.items():
-        lines += [f"Phase split (perf cpu-clock samples), {name}:", ""]
+        lines += [f"Phase split, {name}:", ""]
         lines += [f"- {k}: {v:.1f} %" for k, v in sorted(sp.items(), key=lambda kv: -kv[1])]
         lines.append("")
     text = "\n".join(lines)
@@ -290,7 +370,7 @@ def main(argv: list[str] | None = None) -> int:
         res = HERE / "RESULTS.md"
         if not res.exists():
             res.write_text("# Benchmark results\n\nAppended by `python3 benchmarks/run.py --record`"
-                           " (newest last). See docs/performance.md for what each change did.\n\n")
+                           " (newest last); docs/performance.md says what each change did.\n\n")
         with res.open("a") as f:
             f.write(text + "\n")
     return 0
