@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import tomllib
 from pathlib import Path
 
 import numpy as np
@@ -11,10 +12,14 @@ import pytest
 RHO0, G = 1000.0, 9.81
 
 
-@pytest.fixture(scope="module")
-def tank_run(tmp_path_factory: pytest.TempPathFactory, ) -> overtop.Run:
-    case = Path(__file__).resolve().parent.parent / "cases/validation/hydrostatic_tank.toml"
-    out = tmp_path_factory.mktemp("tank") / "tank.h5"
+@pytest.fixture(scope="module", params=["dbc", "mdbc"])
+def tank_run(tmp_path_factory: pytest.TempPathFactory, request: pytest.FixtureRequest
+             ) -> overtop.Run:
+    """The tank with dynamic boundary particles and with the modified DBC (ghost nodes)."""
+    path = Path(__file__).resolve().parent.parent / "cases/validation/hydrostatic_tank.toml"
+    case = tomllib.loads(path.read_text())
+    case.setdefault("numerics", {})["boundary"] = request.param
+    out = tmp_path_factory.mktemp("tank") / f"tank_{request.param}.h5"
     return overtop.simulate(case, output=out, end_time=2.0)
 
 

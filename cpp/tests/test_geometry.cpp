@@ -53,20 +53,21 @@ LineCoords line_coords(const Vec2& p, const Vec2& a, const Vec2& b) {
   return {(p - a).dot(t), (p - a).dot(nl)};
 }
 
-/// Every point of the solid within `thickness` of the corner vertex, in the quadrant (sx, sy)
-/// (the outer side of a left turn), on a lattice of spacing dp/2, has a wall point within 1 dp.
-void check_corner_filled(const WallPoints& wp, const Vec2& vertex, double sx, double sy,
+/// Every point of the solid within `thickness` of the corner vertex (the solid being all but the
+/// fluid's quadrant (fx, fy), as round the outer side of a left turn), on a lattice of spacing
+/// dp/2, has a wall point within 0.75 dp: no hole (a lattice of spacing dp has at most 0.71 dp).
+void check_corner_filled(const WallPoints& wp, const Vec2& vertex, double fx, double fy,
                          double thickness, double dp) {
   const int n = static_cast<int>(std::ceil(2.0 * thickness / dp));
   double worst = 0.0;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const Vec2 off(sx * (i + 0.5) * 0.5 * dp, sy * (j + 0.5) * 0.5 * dp);
-      if (off.norm() > thickness) continue;
+  for (int i = -n; i < n; ++i)
+    for (int j = -n; j < n; ++j) {
+      const Vec2 off((i + 0.5) * 0.5 * dp, (j + 0.5) * 0.5 * dp);
+      if (off.norm() > thickness || (off.x() * fx > 0.0 && off.y() * fy > 0.0)) continue;
       worst = std::max(worst, nearest_distance(vertex + off, wp.pos));
     }
   CAPTURE(worst / dp);
-  CHECK(worst <= dp);
+  CHECK(worst <= 0.75 * dp);
 }
 
 }  // namespace
@@ -130,8 +131,8 @@ TEST_CASE("lay_walls: the outer corners of a tank (left turns) are filled") {
   for (const int layers : {1, 2, 3, 4}) {
     CAPTURE(layers);
     const WallPoints wp = lay_walls({tank(length, 0.2, layers)}, dp, 3);
-    check_corner_filled(wp, Vec2(0.0, 0.0), -1.0, -1.0, layers * dp, dp);
-    check_corner_filled(wp, Vec2(length, 0.0), 1.0, -1.0, layers * dp, dp);
+    check_corner_filled(wp, Vec2(0.0, 0.0), 1.0, 1.0, layers * dp, dp);
+    check_corner_filled(wp, Vec2(length, 0.0), -1.0, 1.0, layers * dp, dp);
     CHECK(min_pair_distance(wp.pos) >= 0.5 * dp * (1.0 - 1e-12));
   }
 }

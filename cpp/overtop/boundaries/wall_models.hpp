@@ -13,8 +13,17 @@ namespace overtop::boundaries {
 struct DynamicBoundary {
   static constexpr const char* name = "dbc (Crespo et al. 2007)";
   static constexpr bool wall_as_fluid = true;
+  static constexpr bool density_from_ghost = false;
   static void wall_force(const terms::Pair&, float, float, const terms::Constants&, float&,
                          float&) {}
+};
+
+/// Modified dynamic boundary particles, English et al. (2021), Comp. Part. Mech. 9, 1-15: as
+/// dynamic boundary particles in the sums, but their density is not integrated; it is set
+/// before every evaluation from a ghost node in the fluid (boundaries/ghost_nodes.hpp).
+struct ModifiedDynamicBoundary : DynamicBoundary {
+  static constexpr const char* name = "mdbc (English et al. 2021)";
+  static constexpr bool density_from_ghost = true;
 };
 
 /// Repulsive wall particles, Monaghan & Kos (1999), J. Waterway Port Coastal Ocean Eng. 125(3):
@@ -24,6 +33,7 @@ struct DynamicBoundary {
 struct MonaghanKos {
   static constexpr const char* name = "monaghan-kos (Monaghan & Kos 1999)";
   static constexpr bool wall_as_fluid = false;
+  static constexpr bool density_from_ghost = false;
   static void wall_force(const terms::Pair& q, float nxj, float nyj, const terms::Constants& k,
                          float& ax, float& ay) {
     const float psi = q.dx * nxj + q.dy * nyj;  // normal distance of i from wall particle j

@@ -29,7 +29,7 @@ class CaseError : public std::invalid_argument {
 enum class KernelType { WendlandC2, CubicSpline, QuinticSpline, Gaussian, Quadratic, Lucy };
 enum class DensityDiffusionType { None, MolteniColagrossi, Fourtakas };
 enum class ViscosityType { Artificial, Laminar };
-enum class BoundaryType { DBC, MonaghanKos };
+enum class BoundaryType { DBC, MDBC, MonaghanKos };
 enum class IntegratorType { Symplectic, Verlet };
 enum class NeighbourSearchType { CellList, BruteForce };
 

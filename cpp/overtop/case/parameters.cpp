@@ -37,7 +37,9 @@ const std::vector<std::pair<std::string, ViscosityType>>& enum_names<ViscosityTy
 template <>
 const std::vector<std::pair<std::string, BoundaryType>>& enum_names<BoundaryType>() {
   static const std::vector<std::pair<std::string, BoundaryType>> names = {
-      {"dbc", BoundaryType::DBC}, {"monaghan-kos", BoundaryType::MonaghanKos}};
+      {"dbc", BoundaryType::DBC},
+      {"mdbc", BoundaryType::MDBC},
+      {"monaghan-kos", BoundaryType::MonaghanKos}};
   return names;
 }
 
@@ -230,8 +232,10 @@ std::vector<ParameterInfo> build_registry() {
              "artificial viscosity, or laminar viscosity (fluid.viscosity) + SPS turbulence"),
       real("numerics.viscosity.alpha", "", n.alpha, Bounds::closed(0, 1),
            "artificial viscosity coefficient alpha"),
-      choice("numerics.boundary", n.boundary,
-             "wall model: dynamic boundary particles or Monaghan-Kos repulsive walls"),
+      choice(
+          "numerics.boundary", n.boundary,
+          "wall model: dynamic boundary particles (dbc), modified dynamic boundary particles with "
+          "ghost-node densities (mdbc, English et al. 2021) or Monaghan-Kos repulsive walls"),
       integer("numerics.boundary_layers", n.boundary_layers, Bounds::closed(1, 8),
               "boundary particle layers of a wall without its own `layers`"),
       choice("numerics.integrator", n.integrator, "time integration scheme"),

@@ -147,6 +147,15 @@ void Simulation::build_scene() {
   const auto walls = geometry::lay_walls(
       c.walls, dp, nm.boundary == BoundaryType::MonaghanKos ? 1 : nm.boundary_layers);
   rest_x_.assign(fluid.pos.size() + walls.pos.size(), 0.0);
+  if (nm.boundary == BoundaryType::MDBC) {  // ghost nodes mirrored across the wall's surface
+    std::vector<float> gx(walls.pos.size()), gy(walls.pos.size());
+    for (std::size_t k = 0; k < walls.pos.size(); ++k) {
+      gx[k] = static_cast<float>(2.0 * walls.depth[k] * walls.normal[k].x());
+      gy[k] = static_cast<float>(2.0 * walls.depth[k] * walls.normal[k].y());
+    }
+    ghost_nodes_ = std::make_unique<boundaries::GhostNodes>(nm.kernel, res_.h, res_.mass, c.rho0,
+                                                            next_id, std::move(gx), std::move(gy));
+  }
   for (std::size_t k = 0; k < walls.pos.size(); ++k) {
     const bool moving = c.walls[walls.wall[k]].motion != MotionType::None;
     rest_x_[next_id] = walls.pos[k].x();
@@ -280,6 +289,7 @@ void Simulation::equation_of_state() {
 }
 
 InteractionStats Simulation::evaluate() {
+  if (ghost_nodes_) ghost_nodes_->apply(P_, *cells_, interaction_->cells_drifted() ? 2 : 1);
   equation_of_state();
   return interaction_->compute(P_, *cells_);
 }

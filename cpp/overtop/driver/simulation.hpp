@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "boundaries/ghost_nodes.hpp"
 #include "case/case.hpp"
 #include "integrators/integrators.hpp"
 #include "neighbours/cell_list.hpp"
@@ -123,6 +124,7 @@ class Simulation {
   std::unique_ptr<CellList> cells_;
   PermuteScratch permute_scratch_;  // sort_and_bin's reorder buffers, reused every step
   std::unique_ptr<Interaction> interaction_;
+  std::unique_ptr<boundaries::GhostNodes> ghost_nodes_;  // the modified DBC's wall densities
   std::unique_ptr<Integrator> integrator_;
   std::unique_ptr<waves::SolitaryWave> paddle_wave_;
   std::vector<double> rest_x_;  // by particle id: rest x of moving wall particles

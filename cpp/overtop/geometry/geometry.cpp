@@ -72,10 +72,11 @@ bool point_in_polygon(const Vec2& p, const std::vector<Vec2>& poly) {
 
 WallPoints lay_walls(const std::vector<WallSpec>& walls, double dp, int default_layers) {
   WallPoints out;
-  auto add = [&](const Vec2& p, const Vec2& n, int w) {
+  auto add = [&](const Vec2& p, const Vec2& n, int w, double depth) {
     out.pos.push_back(p);
     out.normal.push_back(n);
     out.wall.push_back(w);
+    out.depth.push_back(depth);
   };
   for (std::size_t w = 0; w < walls.size(); ++w) {
     const auto& pts = walls[w].points;
@@ -91,7 +92,8 @@ WallPoints lay_walls(const std::vector<WallSpec>& walls, double dp, int default_
       const int last = (s + 2 == pts.size()) ? count : count - 1;
       for (int layer = 0; layer < layers; ++layer) {
         const Vec2 off = -(layer + 0.5) * dp * n;
-        for (int k = 0; k <= last; ++k) add(a + k * ds * t + off, n, static_cast<int>(w));
+        for (int k = 0; k <= last; ++k)
+          add(a + k * ds * t + off, n, static_cast<int>(w), (layer + 0.5) * dp);
       }
       // Outer side of a corner that turns left (the solid wraps round the vertex): fill the
       // wedge between the two offset rows with arcs of points at the same radii.
@@ -101,13 +103,17 @@ WallPoints lay_walls(const std::vector<WallSpec>& walls, double dp, int default_
         if (turn > 1e-9) {
           for (int layer = 0; layer < layers; ++layer) {
             const double r = (layer + 0.5) * dp;
-            const int m = static_cast<int>(std::floor(turn * r / dp));
-            for (int k = 1; k <= m; ++k) {
+            // m + 1 arcs of at most dp from the row's end at the vertex (phi = 0, which the
+            // row leaves out as the vertex's point) to the next row's start (phi = turn).
+            // (The vertex end is left out where the rows' ends nearly meet: a slight turn.)
+            const int m = std::max(0, static_cast<int>(std::ceil(turn * r / dp - 1e-9)) - 1);
+            const int k0 = 2.0 * r * std::sin(0.5 * turn) < 0.5 * dp ? 1 : 0;
+            for (int k = k0; k <= m; ++k) {
               const double phi = turn * k / (m + 1);
               // rotate -n by phi (counter-clockwise) around the vertex
               const Vec2 dir = -(std::cos(phi) * n + std::sin(phi) * left_normal(n));
               const Vec2 nn = -dir;
-              add(b + r * dir, nn, static_cast<int>(w));
+              add(b + r * dir, nn, static_cast<int>(w), r);
             }
           }
         }
@@ -121,6 +127,7 @@ WallPoints lay_walls(const std::vector<WallSpec>& walls, double dp, int default_
       thinned.pos.push_back(out.pos[k]);
       thinned.normal.push_back(out.normal[k]);
       thinned.wall.push_back(out.wall[k]);
+      thinned.depth.push_back(out.depth[k]);
     }
   return thinned;
 }

@@ -260,8 +260,9 @@ Interaction::Result pair_loop(Particles& P, const Interaction::Work& w) {
         const float a2 = ax * ax + ay * ay;
         max_accel2 = a2 > max_accel2 ? a2 : max_accel2;
       } else {
-        ax = 0.0f, ay = 0.0f;                 // walls do not move by the fluid's forces
-        if (!Wall::wall_as_fluid) dr = 0.0f;  // and repulsive ones keep their density
+        ax = 0.0f, ay = 0.0f;  // walls do not move by the fluid's forces; repulsive ones keep
+        // their density, and those of the modified DBC take it from their ghost nodes
+        if (!Wall::wall_as_fluid || Wall::density_from_ghost) dr = 0.0f;
       }
       out_ax[i] = ax;
       out_ay[i] = ay;
@@ -276,6 +277,10 @@ Interaction::Fn pick_wall(BoundaryType b, std::string& d) {
   if (b == BoundaryType::MonaghanKos) {
     d += std::string("; walls ") + boundaries::MonaghanKos::name;
     return &pair_loop<Shape, Viscosity, Diffusion, boundaries::MonaghanKos>;
+  }
+  if (b == BoundaryType::MDBC) {
+    d += std::string("; walls ") + boundaries::ModifiedDynamicBoundary::name;
+    return &pair_loop<Shape, Viscosity, Diffusion, boundaries::ModifiedDynamicBoundary>;
   }
   d += std::string("; walls ") + boundaries::DynamicBoundary::name;
   return &pair_loop<Shape, Viscosity, Diffusion, boundaries::DynamicBoundary>;

@@ -65,6 +65,9 @@ class Interaction {
   /// would not cover another step's motion. While it does, the binning (and the particle order)
   /// is kept and the list serves several steps (a Verlet list).
   bool wants_binning(const Particles& P, const CellList& cells) const;
+  /// Whether the list was rebuilt since the binning from cells the particles have drifted out
+  /// of (by up to about a cell): a search over those cells then needs a wider stencil.
+  bool cells_drifted() const { return drift_ > 0.0; }
 
  private:
   void build_list(const Particles& P, const CellList& cells);
