@@ -39,9 +39,9 @@ enum class MotionType { None, PistonSolitary };
 /// A wall or bed: a polyline, fluid on its LEFT when walking from the first point to the last.
 /// Boundary particles are laid on the solid (right) side, offset normal to each segment.
 struct WallSpec {
-  std::string name;             // optional label ("bed", "paddle")
-  std::vector<Vec2> points;     // m, at least 2, no self-crossing
-  int layers = 0;               // boundary particle layers; 0 = numerics.boundary_layers
+  std::string name;          // optional label ("bed", "paddle")
+  std::vector<Vec2> points;  // m, at least 2, no self-crossing
+  int layers = 0;            // boundary particle layers; 0 = numerics.boundary_layers
   MotionType motion = MotionType::None;
 };
 
@@ -51,7 +51,7 @@ struct WallSpec {
 struct FluidRegionSpec {
   enum class Kind { Level, Polygon };
   Kind kind = Kind::Level;
-  double level = 0.0;  // m (Level: still-water level)
+  double level = 0.0;               // m (Level: still-water level)
   double x_min = 0.0, x_max = 0.0;  // m (Level)
   std::vector<Vec2> polygon;        // m (Polygon)
 };
@@ -83,21 +83,21 @@ struct OvertoppingSpec {
 
 struct Numerics {
   KernelType kernel = KernelType::WendlandC2;
-  double coefh = 1.2;      // h = coefh * sqrt(2) * dp
-  double coefsound = 20.0; // c0 = coefsound * sqrt(g * H_ref)
-  double c0 = 0.0;         // m/s; if > 0 overrides coefsound
-  double gamma = 7.0;      // Tait exponent
+  double coefh = 1.2;       // h = coefh * sqrt(2) * dp
+  double coefsound = 20.0;  // c0 = coefsound * sqrt(g * H_ref)
+  double c0 = 0.0;          // m/s; if > 0 overrides coefsound
+  double gamma = 7.0;       // Tait exponent
   DensityDiffusionType density_diffusion = DensityDiffusionType::Fourtakas;
-  double delta = 0.1;      // density diffusion coefficient
+  double delta = 0.1;  // density diffusion coefficient
   ViscosityType viscosity = ViscosityType::Artificial;
-  double alpha = 0.01;     // artificial viscosity coefficient
+  double alpha = 0.01;  // artificial viscosity coefficient
   BoundaryType boundary = BoundaryType::DBC;
   int boundary_layers = 3;
   IntegratorType integrator = IntegratorType::Symplectic;
-  int verlet_steps = 40;   // Verlet: an Euler step every N steps
+  int verlet_steps = 40;  // Verlet: an Euler step every N steps
   double cfl = 0.2;
-  double dt_fixed = 0.0;   // s; > 0 disables the variable time step
-  double dt_min = 0.0;     // s; guard: the run stops if dt falls below it; 0 = 1e-4 * initial dt
+  double dt_fixed = 0.0;  // s; > 0 disables the variable time step
+  double dt_min = 0.0;    // s; guard: the run stops if dt falls below it; 0 = 1e-4 * initial dt
   NeighbourSearchType neighbour_search = NeighbourSearchType::CellList;
 };
 
@@ -113,9 +113,9 @@ struct Case {
   std::string source_text;  // the TOML text, stored in the output
 
   // [fluid]
-  double rho0 = 1000.0;  // kg/m3
-  double nu = 1e-6;      // kinematic viscosity, m2/s
-  double gravity = 9.81; // m/s2, acting in -y
+  double rho0 = 1000.0;   // kg/m3
+  double nu = 1e-6;       // kinematic viscosity, m2/s
+  double gravity = 9.81;  // m/s2, acting in -y
 
   // [resolution]
   double dp = 0.0;  // m
@@ -123,14 +123,14 @@ struct Case {
   // [domain]: particles leaving this box are retired and counted
   double x_min = 0.0, x_max = 0.0, y_min = 0.0, y_max = 0.0;  // m
 
-  std::vector<WallSpec> walls;          // [[wall]]
-  std::vector<FluidRegionSpec> fluid;   // [[fluid.region]]
-  WaveSpec wave;                        // [wave]
-  std::vector<double> gauges;           // measure.gauges: x positions (m)
-  RunupSpec runup;                      // measure.runup
-  OvertoppingSpec overtopping;          // measure.overtopping
-  Numerics numerics;                    // [numerics]
-  RunSpec run;                          // [run]
+  std::vector<WallSpec> walls;         // [[wall]]
+  std::vector<FluidRegionSpec> fluid;  // [[fluid.region]]
+  WaveSpec wave;                       // [wave]
+  std::vector<double> gauges;          // measure.gauges: x positions (m)
+  RunupSpec runup;                     // measure.runup
+  OvertoppingSpec overtopping;         // measure.overtopping
+  Numerics numerics;                   // [numerics]
+  RunSpec run;                         // [run]
 };
 
 }  // namespace overtop

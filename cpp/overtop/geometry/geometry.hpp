@@ -16,9 +16,9 @@ bool point_in_polygon(const Vec2& p, const std::vector<Vec2>& poly);
 
 struct WallPoints {
   std::vector<Vec2> pos;
-  std::vector<Vec2> normal;  // unit normal into the fluid (left of the polyline)
-  std::vector<int> wall;     // index of the wall in Case::walls
-  std::vector<double> depth; // distance behind the wall's surface (the polyline) (m)
+  std::vector<Vec2> normal;   // unit normal into the fluid (left of the polyline)
+  std::vector<int> wall;      // index of the wall in Case::walls
+  std::vector<double> depth;  // distance behind the wall's surface (the polyline) (m)
 };
 
 /// Lays boundary particles for every wall: `layers` rows offset (k + 1/2) dp to the solid (right)
