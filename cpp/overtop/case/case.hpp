@@ -74,6 +74,9 @@ struct RunupSpec {
   bool enabled = false;
   Vec2 slope_start{0.0, 0.0}, slope_end{0.0, 0.0};  // m, the slope line the front climbs
   double film_thickness = 0.0;  // m, minimum water depth normal to slope; 0 = 1.0 * dp
+  // Ends the run once the front has fallen back below this fraction of its highest rise
+  // (0 = run to run.end_time): a single wave's run-up and overtopping are then complete.
+  double stop_when_receded = 0.0;
 };
 
 struct OvertoppingSpec {

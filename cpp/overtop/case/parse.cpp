@@ -625,7 +625,8 @@ void parse_measure(const toml::table& root, Case& c) {
     }
   }
   if (t.get("runup") != nullptr) {
-    const toml::table& r = section(t, "measure", "runup", {"slope", "film_thickness"});
+    const toml::table& r =
+        section(t, "measure", "runup", {"slope", "film_thickness", "stop_when_receded"});
     const std::string path = "measure.runup.slope";
     const toml::node& slope = require(r, "measure.runup", "slope", "[[x0, y0], [x1, y1]] in m");
     if (!slope.is_array() || slope.as_array()->size() != 2) {
@@ -640,6 +641,11 @@ void parse_measure(const toml::table& root, Case& c) {
     if (const toml::node* n = r.get("film_thickness")) {
       c.runup.film_thickness = as_float(*n, "measure.runup.film_thickness");
       check_bounds(c.runup.film_thickness, Bounds::at_least(0), "measure.runup.film_thickness");
+    }
+    if (const toml::node* n = r.get("stop_when_receded")) {
+      const std::string key = "measure.runup.stop_when_receded";
+      c.runup.stop_when_receded = as_float(*n, key);
+      check_bounds(c.runup.stop_when_receded, Bounds::closed_open(0, 1), key);
     }
   }
   if (t.get("overtopping") != nullptr) {

@@ -399,6 +399,12 @@ void Simulation::define_series() {
   if (paddle_wave_) col("paddle_x", "m", "piston displacement from rest");
 }
 
+bool Simulation::receded() const {
+  // A rise of a few spacings first, so that the still shoreline's jitter does not count.
+  const double f = case_.runup.stop_when_receded;
+  return f > 0.0 && runup_peak_ > 3.0 * case_.dp && runup_now_ < f * runup_peak_;
+}
+
 void Simulation::record_series() {
   std::vector<double> row;
   double ek = 0, ep = 0, mass = 0;
@@ -418,6 +424,8 @@ void Simulation::record_series() {
     const auto r =
         measures::runup(P_, *cells_, case_.runup, res_.swl, case_.dp, res_.film, kRunupNeighbours);
     row.insert(row.end(), {r.connected, r.highest_particle, r.connected_strict, r.film_tip});
+    if (std::isfinite(r.connected)) runup_now_ = r.connected;
+    runup_peak_ = std::max(runup_peak_, runup_now_);
   }
   if (case_.overtopping.enabled) {
     row.push_back(overtopped_);
@@ -528,6 +536,7 @@ RunResult Simulation::run(const RunOptions& options) {
       if (t_ >= next_series_ - 1e-12) {
         sample();
         next_series_ += res_.series_interval;
+        if (receded()) break;
       }
       if (t_ >= next_output - 1e-12) {
         snapshot();
@@ -552,7 +561,10 @@ RunResult Simulation::run(const RunOptions& options) {
   }
   if (series_.rows.back()[0] < t_) sample();
   snapshot();
-  finish(true, "complete");
+  finish(true, receded() ? "complete: the run-up front receded below " +
+                               fmt(case_.runup.stop_when_receded) + " of its peak " +
+                               fmt(runup_peak_) + " m at t = " + fmt(t_) + " s"
+                         : std::string("complete"));
   return result;
 }
 

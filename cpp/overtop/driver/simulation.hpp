@@ -116,6 +116,8 @@ class Simulation {
   void move_walls(Particles& P, double t) const;
   void retire_and_check();
   void record_series();
+  /// Whether measure.runup.stop_when_receded ends the run now.
+  bool receded() const;
   void define_series();
 
   Case case_;
@@ -132,6 +134,7 @@ class Simulation {
   double t_ = 0, dt_ = 0, next_series_ = 0;
   long long step_ = 0;
   double overtopped_ = 0, overtopped_at_last_sample_ = 0, t_last_sample_ = 0;
+  double runup_now_ = 0, runup_peak_ = 0;  // m above still water, at the last sample
   float c_max_ = 0;
   Series series_;
   // Retired particles (left the domain): never silently dropped.
