@@ -72,6 +72,7 @@ void add_simulation_bindings(py::module_& m) {
         d["physics"] = sim.physics_description();
         d["h"] = r.h, d["c0"] = r.c0, d["B"] = r.B, d["mass"] = r.mass, d["H_ref"] = r.H_ref;
         d["swl"] = r.swl, d["wave_depth"] = r.wave_depth, d["dt_initial"] = r.dt_initial;
+        d["wave_length"] = r.wave_length, d["paddle_stroke"] = r.paddle_stroke;
         return d;
       },
       py::arg("case"), "Builds the scene without running it; returns the resolved parameters.");

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -77,7 +78,10 @@ height = 0.1
 depth = 0.26
 theory = "boussinesq"
 method = "piston"
-start_x = -2.0
+
+[[damping]]
+x = [3.0, 3.4]
+strength = 20.0
 
 [measure]
 gauges = [-1.0, 0.0, 1.0]
@@ -182,7 +186,10 @@ TEST_CASE("case: a full case parses into the expected values") {
   CHECK(c.wave.depth == 0.26);
   CHECK(c.wave.theory == WaveSpec::Theory::Boussinesq);
   CHECK(c.wave.method == WaveSpec::Method::Piston);
-  CHECK(c.wave.start_x == -2.0);
+  REQUIRE(c.damping.size() == 1);
+  CHECK(c.damping[0].x0 == 3.0);
+  CHECK(c.damping[0].x1 == 3.4);
+  CHECK(c.damping[0].strength == 20.0);
 
   CHECK(c.gauges == std::vector<double>{-1.0, 0.0, 1.0});
   CHECK(c.runup.enabled);
@@ -268,16 +275,39 @@ TEST_CASE("case: the registry describes the defaults and bounds the parser uses"
                                                               {"run.end_time", "1.0"},
                                                               {"wave.type", "solitary"},
                                                               {"wave.height", "0.05"}};
+  // The wave keys of each type go to a case of that type; [[damping]] is an array of tables.
+  const std::set<std::string> solitary_keys = {"type",  "height", "depth",
+                                               "theory", "method", "crest_x"};
+  const std::set<std::string> regular_keys = {"order"};
   std::map<std::string, std::string> sections;
+  std::string regular = "type = \"regular\"\nheight = 0.01\nperiod = 1.0\n";
+  std::string irregular = "type = \"irregular\"\nheight = 0.01\nperiod = 1.0\n";
   for (const ParameterInfo& p : parameter_registry()) {
     const std::size_t dot = p.key.find('.');
+    const std::string table = p.key.substr(0, dot), key = p.key.substr(dot + 1);
     std::string value = p.default_value;
     if (p.required) value = required_values.at(p.key);
     if (p.type == "string" || p.type == "enum") value = "\"" + value + "\"";
-    sections[p.key.substr(0, dot)] += p.key.substr(dot + 1) + " = " + value + "\n";
+    const std::string line = key + " = " + value + "\n";
+    if (table != "wave" || solitary_keys.count(key)) {
+      sections[table] += line;
+    } else if (regular_keys.count(key)) {
+      regular += line;
+    } else if (key != "period" && key != "ramp_time" && key != "duration") {
+      irregular += line;
+    } else {
+      regular += key == "period" ? "" : line;
+      irregular += key == "period" ? "" : line;
+    }
   }
   std::string text;
-  for (const auto& [name, body] : sections) text += "[" + name + "]\n" + body;
+  for (const auto& [name, body] : sections)
+    text += name == "damping" ? "[[damping]]\nx = [0.5, 0.6]\n" + body : "[" + name + "]\n" + body;
+  std::string paddle_case = kMinimal + "[[wall]]\npoints = [[0.0, 0.3], [0.0, 0.0]]\nmotion = \"piston\"\n";
+  INFO(regular);
+  CHECK_NOTHROW(parse_case_text(paddle_case + "[wave]\n" + regular));
+  INFO(irregular);
+  CHECK_NOTHROW(parse_case_text(paddle_case + "[wave]\n" + irregular));
   text +=
       "[[fluid.region]]\nlevel = 0.2\nx = [0.0, 0.6]\n"
       "[domain]\nx = [-0.1, 1.0]\ny = [-0.1, 0.5]\n"
@@ -340,8 +370,8 @@ TEST_CASE("case: a dict-like table and a file parse like text") {
 
 TEST_CASE("case: unknown keys are errors") {
   expect_error(kMinimal + "[numerik]\ncfl = 0.2\n", "numerik",
-               "unknown key; allowed: case, fluid, resolution, domain, wall, wave, measure, "
-               "numerics, run");
+               "unknown key; allowed: case, fluid, resolution, domain, wall, wave, damping, "
+               "measure, numerics, run");
   expect_error(kMinimal + "[numerics]\ncfll = 0.2\n", "numerics.cfll", "unknown key; allowed: ");
   expect_error(kMinimal + "[numerics]\ndensity_diffusion = { scheme = \"none\", dleta = 0.1 }\n",
                "numerics.density_diffusion.dleta", "unknown key; allowed: scheme, delta");
@@ -476,13 +506,94 @@ TEST_CASE("case: impossible waves are errors") {
                "solitary-wave height 0.78");
   CHECK_NOTHROW(parse_case_text(kMinimal + wave + "height = 0.2\ndepth = 0.26\n"));
   expect_error(kMinimal + wave + "height = 0.05\nmethod = \"piston\"\n", "wave.method",
-               "needs exactly one [[wall]] with motion = \"piston-solitary\", found 0");
+               "needs exactly one [[wall]] with motion = \"piston\", found 0");
   expect_error(edit(kMinimal, "[0.6, 0.3]]", "[0.6, 0.3]]\nmotion = \"piston-solitary\""),
                "wall[0].motion", "needs a [wave] with method = \"piston\"");
   expect_error(kMinimal + "[wave]\ntype = \"cnoidal\"\n", "wave.type",
-               "must be one of solitary, got \"cnoidal\"");
+               "must be one of solitary | regular | irregular, got \"cnoidal\"");
   expect_error(edit(kMinimal + wave + "height = 0.05\n", "crest_x = 0.3", "crest_x = 2.0"),
                "wave.crest_x", "2 is outside the domain x-range");
+}
+
+TEST_CASE("case: regular and irregular waves, and damping zones") {
+  const std::string paddle =
+      kMinimal + "[[wall]]\npoints = [[0.0, 0.3], [0.0, 0.0]]\nmotion = \"piston\"\n";
+  const std::string regular = "[wave]\ntype = \"regular\"\nheight = 0.02\nperiod = 1.0\n";
+  const std::string irregular = "[wave]\ntype = \"irregular\"\nheight = 0.02\nperiod = 1.0\n";
+  const Case r = parse_case_text(paddle + regular + "order = 2\nramp_time = 1.5\nduration = 3\n");
+  CHECK(r.wave.type == WaveSpec::Type::Regular);
+  CHECK(r.wave.method == WaveSpec::Method::Piston);  // the default for paddle-made waves
+  CHECK(r.wave.order == 2);
+  CHECK(r.wave.ramp_time == 1.5);
+  CHECK(r.wave.duration == 3.0);
+  const Case i = parse_case_text(paddle + irregular +
+                                 "spectrum = \"pierson-moskowitz\"\ncomponents = 64\nseed = 12\n"
+                                 "band_min = 0.6\nband_max = 2.5\n");
+  CHECK(i.wave.spectrum == WaveSpec::Spectrum::PiersonMoskowitz);
+  CHECK(i.wave.components == 64);
+  CHECK(i.wave.seed == 12);
+  CHECK(i.wave.band_min == 0.6);
+  CHECK(i.wave.band_max == 2.5);
+  // A piston wall of the older spelling still makes a solitary wave.
+  CHECK_NOTHROW(parse_case_text(
+      edit(paddle, "motion = \"piston\"", "motion = \"piston-solitary\"") +
+      "[wave]\ntype = \"solitary\"\nheight = 0.05\nmethod = \"piston\"\n"));
+
+  expect_error(paddle + "[wave]\ntype = \"regular\"\nheight = 0.02\n", "wave.period",
+               "required key missing (float, s, > 0) with type = \"regular\"");
+  expect_error(paddle + edit(regular, "period = 1.0", "period = 0.0"), "wave.period",
+               "must be > 0 s, got 0");
+  expect_error(paddle + edit(regular, "period = 1.0", "period = -1.0"), "wave.period",
+               "must be >= 0, got -1");
+  expect_error(paddle + edit(regular, "height = 0.02", "height = -0.02"), "wave.height",
+               "must be > 0, got -0.02");
+  expect_error(paddle + regular + "order = 3\n", "wave.order", "must be in [1, 2], got 3");
+  expect_error(paddle + irregular + "order = 2\n", "wave.order",
+               "applies to regular waves only, not to type = \"irregular\"");
+  expect_error(paddle + regular + "seed = 1\n", "wave.seed",
+               "applies to irregular waves only, not to type = \"regular\"");
+  expect_error(paddle + regular + "crest_x = 0.3\n", "wave.crest_x",
+               "applies to solitary waves only");
+  expect_error(paddle + irregular + "spectrum = \"pierson-moskowitz\"\ngamma = 2.0\n",
+               "wave.gamma", "applies to spectrum = \"jonswap\" only");
+  expect_error(paddle + irregular + "gamma = 0.5\n", "wave.gamma", "must be in [1, 20], got 0.5");
+  expect_error(paddle + irregular + "seed = -1\n", "wave.seed", "must be in [0, 999999], got -1");
+  expect_error(paddle + irregular + "components = 0\n", "wave.components",
+               "must be in [1, 10000], got 0");
+  expect_error(paddle + irregular + "band_min = 2.0\nband_max = 1.5\n", "wave.band_max",
+               "must be above wave.band_min (2), got 1.5");
+  expect_error(paddle + irregular + "spectrum = \"bretschneider\"\n", "wave.spectrum",
+               "must be one of jonswap | pierson-moskowitz");
+  expect_error(paddle + regular + "method = \"initial-condition\"\n", "wave.method",
+               "regular waves are made by a piston only");
+  expect_error(paddle + regular + "duration = 3.0\n", "wave.duration",
+               "at least twice the ramp time (4 s: ramped up, then down), got 3");
+  expect_error(paddle + "[wave]\ntype = \"solitary\"\nheight = 0.05\nperiod = 1.0\n",
+               "wave.period", "applies to regular and irregular waves only");
+  expect_error(kMinimal + regular, "wave.method",
+               "\"piston\" needs exactly one [[wall]] with motion = \"piston\", found 0");
+  expect_error(edit(paddle, "motion = \"piston\"", "motion = \"piston-solitary\"") + regular,
+               "wall[1].motion", "\"piston-solitary\" is for a solitary wave");
+  expect_error(paddle + "[wave]\ntype = \"solitary\"\nheight = 0.05\nmethod = \"piston\"\n"
+               "start_x = 0.0\n", "wave.start_x", "removed: the paddle's rest position is its");
+
+  const Case d = parse_case_text(kMinimal + "[[damping]]\nx = [0.5, 0.6]\n[[damping]]\n"
+                                 "x = [0.1, 0.0]\nstrength = 5\n");
+  REQUIRE(d.damping.size() == 2);
+  CHECK(d.damping[0].strength == DampingSpec{}.strength);
+  CHECK(d.damping[1].x0 == 0.1);
+  CHECK(d.damping[1].x1 == 0.0);
+  CHECK(d.damping[1].strength == 5.0);
+  expect_error(kMinimal + "[[damping]]\nstrength = 5\n", "damping[0].x", "required key missing");
+  expect_error(kMinimal + "[[damping]]\nx = [0.5, 0.5]\n", "damping[0].x", "x0 and x1 must differ");
+  expect_error(kMinimal + "[[damping]]\nx = [0.5, 1.5]\n", "damping[0].x[1]",
+               "1.5 is outside the domain x-range [-0.1, 1]");
+  expect_error(kMinimal + "[[damping]]\nx = [0.5, 0.6]\nstrength = 0\n", "damping[0].strength",
+               "must be in (0, 1000], got 0");
+  expect_error(kMinimal + "[[damping]]\nx = [0.5, 0.6]\nwidth = 1\n", "damping[0].width",
+               "unknown key; allowed: x, strength");
+  expect_error(kMinimal + "[damping]\nx = [0.5, 0.6]\n", "damping",
+               "expected an array of tables ([[damping]]), got a table");
 }
 
 TEST_CASE("case: bad enum strings are errors") {

@@ -33,8 +33,10 @@ enum class BoundaryType { DBC, MonaghanKos };
 enum class IntegratorType { Symplectic, Verlet };
 enum class NeighbourSearchType { CellList, BruteForce };
 
-/// Prescribed motion of a wall (a wavemaker). `None` is a fixed wall.
-enum class MotionType { None, PistonSolitary };
+/// Prescribed motion of a wall (a wavemaker). `None` is a fixed wall; `Piston` moves with the
+/// paddle signal of [wave] (any wave type); `PistonSolitary` is the older spelling for a solitary
+/// wave.
+enum class MotionType { None, PistonSolitary, Piston };
 
 /// A wall or bed: a polyline, fluid on its LEFT when walking from the first point to the last.
 /// Boundary particles are laid on the solid (right) side, offset normal to each segment.
@@ -56,18 +58,37 @@ struct FluidRegionSpec {
   std::vector<Vec2> polygon;        // m (Polygon)
 };
 
-/// Incoming wave. Only solitary waves in this version.
+/// Incoming wave: a solitary wave (paddle or initial condition), or regular or irregular waves
+/// from a piston paddle (waves/paddle.hpp).
 struct WaveSpec {
-  enum class Type { None, Solitary };
+  enum class Type { None, Solitary, Regular, Irregular };
   enum class Method { InitialCondition, Piston };
   enum class Theory { Rayleigh, Boussinesq };
+  enum class Spectrum { Jonswap, PiersonMoskowitz };
   Type type = Type::None;
   Method method = Method::InitialCondition;
   Theory theory = Theory::Rayleigh;
-  double height = 0.0;   // H, m (target crest height above still water)
+  double height = 0.0;   // m: solitary crest height H; regular wave height H; irregular Hm0
   double depth = 0.0;    // d, m (still-water depth where the wave is made); 0 = from the fluid
   double crest_x = 0.0;  // m, initial crest position (InitialCondition)
-  double start_x = 0.0;  // m, paddle rest position (Piston)
+  // Regular and irregular waves (piston only).
+  double period = 0.0;     // s: regular T; irregular peak period Tp
+  int order = 1;           // 1 = Biesel (1951) first order; 2 = + Madsen (1971) (regular)
+  double ramp_time = 0.0;  // s, half-cosine ramp of the paddle signal; 0 = 2 periods
+  double duration = 0.0;   // s the paddle runs (ramped down at its end); 0 = the whole run
+  Spectrum spectrum = Spectrum::Jonswap;
+  double gamma = 3.3;     // JONSWAP peak enhancement
+  int components = 200;   // irregular: number of frequency components
+  double band_min = 0.5;  // irregular: lowest component frequency / fp
+  double band_max = 3.0;  // irregular: highest component frequency / fp
+  int seed = 0;           // irregular: random phases (same seed, same wave train)
+};
+
+/// A passive absorption zone (waves/damping.hpp): fluid velocities are reduced each step, not at
+/// all at x = x0, fully at x1 and beyond (x1 < x0 for a zone at the left end).
+struct DampingSpec {
+  double x0 = 0.0, x1 = 0.0;  // m
+  double strength = 10.0;     // beta, 1/s
 };
 
 struct RunupSpec {
@@ -126,6 +147,7 @@ struct Case {
   std::vector<WallSpec> walls;          // [[wall]]
   std::vector<FluidRegionSpec> fluid;   // [[fluid.region]]
   WaveSpec wave;                        // [wave]
+  std::vector<DampingSpec> damping;    // [[damping]]
   std::vector<double> gauges;           // measure.gauges: x positions (m)
   RunupSpec runup;                      // measure.runup
   OvertoppingSpec overtopping;          // measure.overtopping

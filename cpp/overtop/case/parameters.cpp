@@ -59,7 +59,9 @@ const std::vector<std::pair<std::string, NeighbourSearchType>>& enum_names<Neigh
 template <>
 const std::vector<std::pair<std::string, MotionType>>& enum_names<MotionType>() {
   static const std::vector<std::pair<std::string, MotionType>> names = {
-      {"none", MotionType::None}, {"piston-solitary", MotionType::PistonSolitary}};
+      {"none", MotionType::None},
+      {"piston", MotionType::Piston},
+      {"piston-solitary", MotionType::PistonSolitary}};
   return names;
 }
 
@@ -67,7 +69,9 @@ template <>
 const std::vector<std::pair<std::string, WaveSpec::Type>>& enum_names<WaveSpec::Type>() {
   // WaveSpec::Type::None has no spelling: it means "no [wave] table".
   static const std::vector<std::pair<std::string, WaveSpec::Type>> names = {
-      {"solitary", WaveSpec::Type::Solitary}};
+      {"solitary", WaveSpec::Type::Solitary},
+      {"regular", WaveSpec::Type::Regular},
+      {"irregular", WaveSpec::Type::Irregular}};
   return names;
 }
 
@@ -83,6 +87,14 @@ template <>
 const std::vector<std::pair<std::string, WaveSpec::Theory>>& enum_names<WaveSpec::Theory>() {
   static const std::vector<std::pair<std::string, WaveSpec::Theory>> names = {
       {"rayleigh", WaveSpec::Theory::Rayleigh}, {"boussinesq", WaveSpec::Theory::Boussinesq}};
+  return names;
+}
+
+template <>
+const std::vector<std::pair<std::string, WaveSpec::Spectrum>>& enum_names<WaveSpec::Spectrum>() {
+  static const std::vector<std::pair<std::string, WaveSpec::Spectrum>> names = {
+      {"jonswap", WaveSpec::Spectrum::Jonswap},
+      {"pierson-moskowitz", WaveSpec::Spectrum::PiersonMoskowitz}};
   return names;
 }
 
@@ -254,17 +266,44 @@ std::vector<ParameterInfo> build_registry() {
 
       required(choice("wave.type", WaveSpec::Type::Solitary, "wave type (required in [wave])")),
       required(real("wave.height", "m", d.wave.height, Bounds::greater(0),
-                    "target crest height H above still water (required in [wave]); "
-                    "H/d must be below 0.78")),
+                    "solitary: crest height H above still water, H/d below 0.78; regular: wave "
+                    "height H (trough to crest), below Miche's limit; irregular: Hm0 "
+                    "(required in [wave])")),
       real("wave.depth", "m", d.wave.depth, Bounds::at_least(0),
-           "still-water depth d where the wave is made; 0 = from the fluid"),
-      choice("wave.theory", d.wave.theory, "solitary-wave theory"),
+           "still-water depth d where the wave is made (at the crest, or at the paddle's face); "
+           "0 = from the fluid and the bed"),
+      choice("wave.theory", d.wave.theory, "solitary-wave theory (solitary)"),
       choice("wave.method", d.wave.method,
-             "initial condition in the domain, or a piston wavemaker (a wall with "
-             "motion = \"piston-solitary\")"),
+             "solitary: initial condition in the domain, or a piston wavemaker; regular and "
+             "irregular: piston only (a [[wall]] with motion = \"piston\")"),
       real("wave.crest_x", "m", d.wave.crest_x, Bounds::any(),
            "initial crest position; required with method = \"initial-condition\""),
-      real("wave.start_x", "m", d.wave.start_x, Bounds::any(), "piston rest position (piston)"),
+      real("wave.period", "s", d.wave.period, Bounds::at_least(0),
+           "regular: wave period T; irregular: peak period Tp; required (> 0) for both"),
+      integer("wave.order", d.wave.order, Bounds::closed(1, 2),
+              "regular: 1 = Biesel (1951) first-order paddle; 2 = with Madsen's (1971) "
+              "second-order correction"),
+      real("wave.ramp_time", "s", d.wave.ramp_time, Bounds::at_least(0),
+           "regular and irregular: half-cosine ramp of the paddle signal at its start and end; "
+           "0 = 2 (peak) periods"),
+      real("wave.duration", "s", d.wave.duration, Bounds::at_least(0),
+           "regular and irregular: time the paddle runs, ramped down over its last ramp_time; "
+           "0 = the whole run"),
+      choice("wave.spectrum", d.wave.spectrum, "irregular: variance spectrum"),
+      real("wave.gamma", "", d.wave.gamma, Bounds::closed(1, 20),
+           "irregular: JONSWAP peak enhancement factor (1 = Pierson-Moskowitz)"),
+      integer("wave.components", d.wave.components, Bounds::closed(1, 10000),
+              "irregular: number of frequency components (equal bins over the band)"),
+      real("wave.band_min", "", d.wave.band_min, Bounds::greater(0),
+           "irregular: lowest frequency of the band, as a multiple of the peak frequency 1/Tp"),
+      real("wave.band_max", "", d.wave.band_max, Bounds::open_closed(0, 20),
+           "irregular: highest frequency of the band, as a multiple of 1/Tp; above band_min"),
+      integer("wave.seed", d.wave.seed, Bounds::closed(0, 999999),
+              "irregular: seed of the random phases (same seed, same wave train)"),
+
+      real("damping.strength", "1/s", DampingSpec{}.strength, Bounds::open_closed(0, 1000),
+           "[[damping]]: velocity reduction rate beta at x1 and beyond "
+           "(Altomare et al. 2017)"),
   };
 }
 

@@ -82,6 +82,8 @@ template <>
 const std::vector<std::pair<std::string, WaveSpec::Method>>& enum_names<WaveSpec::Method>();
 template <>
 const std::vector<std::pair<std::string, WaveSpec::Theory>>& enum_names<WaveSpec::Theory>();
+template <>
+const std::vector<std::pair<std::string, WaveSpec::Spectrum>>& enum_names<WaveSpec::Spectrum>();
 
 /// The case-file spelling of `value` (e.g. "wendland-c2"); "" for a value without one
 /// (WaveSpec::Type::None).

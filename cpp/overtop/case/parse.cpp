@@ -584,10 +584,25 @@ void parse_walls(const toml::table& root, Case& c) {
   }
 }
 
+/// Rejects a [wave] key that the wave's type does not use.
+void check_applies(const toml::table& t, const std::string& key, bool applies,
+                   const std::string& to_whom, const WaveSpec& w) {
+  if (applies || t.get(key) == nullptr) return;
+  throw CaseError("wave." + key,
+                  "applies to " + to_whom + " only, not to type = \"" + enum_name(w.type) + "\"");
+}
+
 void parse_wave(const toml::table& root, Case& c) {
   if (root.get("wave") == nullptr) return;
+  if (const toml::table* raw = root.get("wave")->as_table(); raw && raw->get("start_x")) {
+    throw CaseError("wave.start_x",
+                    "removed: the paddle's rest position is its [[wall]] polyline, and the depth "
+                    "is read at the paddle's face (or give wave.depth)");
+  }
   const toml::table& t = section(
-      root, "", "wave", {"type", "height", "depth", "theory", "method", "crest_x", "start_x"});
+      root, "", "wave",
+      {"type", "height", "depth", "theory", "method", "crest_x", "period", "order", "ramp_time",
+       "duration", "spectrum", "gamma", "components", "band_min", "band_max", "seed"});
   WaveSpec& w = c.wave;
   read(t, "wave.type", w.type);
   read(t, "wave.height", w.height);
@@ -595,7 +610,30 @@ void parse_wave(const toml::table& root, Case& c) {
   read(t, "wave.theory", w.theory);
   read(t, "wave.method", w.method);
   read(t, "wave.crest_x", w.crest_x);
-  read(t, "wave.start_x", w.start_x);
+  read(t, "wave.period", w.period);
+  read(t, "wave.order", w.order);
+  read(t, "wave.ramp_time", w.ramp_time);
+  read(t, "wave.duration", w.duration);
+  read(t, "wave.spectrum", w.spectrum);
+  read(t, "wave.gamma", w.gamma);
+  read(t, "wave.components", w.components);
+  read(t, "wave.band_min", w.band_min);
+  read(t, "wave.band_max", w.band_max);
+  read(t, "wave.seed", w.seed);
+
+  const bool solitary = w.type == WaveSpec::Type::Solitary;
+  const bool regular = w.type == WaveSpec::Type::Regular;
+  const bool irregular = w.type == WaveSpec::Type::Irregular;
+  check_applies(t, "theory", solitary, "solitary waves", w);
+  check_applies(t, "crest_x", solitary, "solitary waves", w);
+  for (const char* key : {"period", "ramp_time", "duration"})
+    check_applies(t, key, !solitary, "regular and irregular waves", w);
+  check_applies(t, "order", regular, "regular waves", w);
+  for (const char* key : {"spectrum", "gamma", "components", "band_min", "band_max", "seed"})
+    check_applies(t, key, irregular, "irregular waves", w);
+  check_applies(t, "gamma", w.spectrum == WaveSpec::Spectrum::Jonswap, "spectrum = \"jonswap\"", w);
+
+  if (solitary) {
   if (w.depth > 0 && !(w.height / w.depth < kSolitaryHeightLimit)) {
     throw CaseError("wave.height", "H/d = " + num(w.height / w.depth) + " (H = " + num(w.height) +
                                        ", d = " + num(w.depth) +
@@ -608,6 +646,62 @@ void parse_wave(const toml::table& root, Case& c) {
                                           enum_name(w.method) + "\"");
     }
     check_inside_x(c, w.crest_x, "wave.crest_x");
+  }
+    return;
+  }
+  // Regular and irregular waves: made by a piston, from a period.
+  if (t.get("method") == nullptr) {
+    w.method = WaveSpec::Method::Piston;
+  } else if (w.method != WaveSpec::Method::Piston) {
+    throw CaseError("wave.method", enum_name(w.type) +
+                                       " waves are made by a piston only (method = \"piston\"), "
+                                       "got \"" +
+                                       enum_name(w.method) + "\"");
+  }
+  if (!(w.period > 0.0)) {
+    throw CaseError("wave.period", t.get("period") == nullptr
+                                       ? "required key missing (float, s, > 0) with type = \"" +
+                                             enum_name(w.type) + "\""
+                                       : "must be > 0 s, got " + num(w.period));
+  }
+  const double ramp = w.ramp_time > 0.0 ? w.ramp_time : 2.0 * w.period;
+  if (w.duration > 0.0 && w.duration < 2.0 * ramp) {
+    throw CaseError("wave.duration", "must be 0 (the whole run) or at least twice the ramp time (" +
+                                         num(2.0 * ramp) + " s: ramped up, then down), got " +
+                                         num(w.duration));
+  }
+  if (irregular && !(w.band_min < w.band_max)) {
+    throw CaseError("wave.band_max", "must be above wave.band_min (" + num(w.band_min) + "), got " +
+                                         num(w.band_max));
+  }
+}
+
+/// [[damping]]: passive absorption zones (waves/damping.hpp).
+void parse_damping(const toml::table& root, Case& c) {
+  if (root.get("damping") == nullptr) return;
+  const Bounds& strength_bounds = parameter("damping.strength").bounds;
+  const auto zones = tables(root, "", "damping", {"x", "strength"});
+  for (std::size_t i = 0; i < zones.size(); ++i) {
+    const toml::table& t = *zones[i];
+    const std::string path = item("damping", i);
+    DampingSpec z;
+    const std::vector<double> x =
+        as_fixed_floats(require(t, path, "x", "[x0, x1] in m: no damping at x0, full at x1"),
+                        child(path, "x"), 2, "a pair [x0, x1]");
+    if (x[0] == x[1]) {
+      throw CaseError(child(path, "x"),
+                      "x0 and x1 must differ (no damping at x0, full at x1), "
+                      "got [" +
+                          num(x[0]) + ", " + num(x[1]) + "]");
+    }
+    check_inside_x(c, x[0], item(child(path, "x"), 0));
+    check_inside_x(c, x[1], item(child(path, "x"), 1));
+    z.x0 = x[0], z.x1 = x[1];
+    if (const toml::node* n = t.get("strength")) {
+      z.strength = as_float(*n, child(path, "strength"));
+      check_bounds(z.strength, strength_bounds, child(path, "strength"));
+    }
+    c.damping.push_back(z);
   }
 }
 
@@ -693,23 +787,29 @@ void parse_run(const toml::table& root, Case& c) {
   }
 }
 
-/// A piston wave needs exactly one piston wall, and a piston wall needs a piston wave.
+/// A piston wave needs exactly one piston wall, and a piston wall needs a piston wave
+/// ("piston-solitary", the older spelling, a solitary one).
 void check_wavemaker(const Case& c) {
   const bool piston_wave =
       c.wave.type != WaveSpec::Type::None && c.wave.method == WaveSpec::Method::Piston;
   std::size_t pistons = 0;
   for (std::size_t i = 0; i < c.walls.size(); ++i) {
-    if (c.walls[i].motion != MotionType::PistonSolitary) continue;
+    const MotionType m = c.walls[i].motion;
+    if (m == MotionType::None) continue;
     ++pistons;
+    const std::string key = item("wall", i) + ".motion";
     if (!piston_wave) {
-      throw CaseError(item("wall", i) + ".motion",
-                      "\"piston-solitary\" needs a [wave] with method = \"piston\"");
+      throw CaseError(key, "\"" + enum_name(m) + "\" needs a [wave] with method = \"piston\"");
+    }
+    if (m == MotionType::PistonSolitary && c.wave.type != WaveSpec::Type::Solitary) {
+      throw CaseError(key,
+                      "\"piston-solitary\" is for a solitary wave; use \"piston\" for type = \"" +
+                          enum_name(c.wave.type) + "\"");
     }
   }
   if (piston_wave && pistons != 1) {
     throw CaseError("wave.method",
-                    "\"piston\" needs exactly one [[wall]] with motion = "
-                    "\"piston-solitary\", found " +
+                    "\"piston\" needs exactly one [[wall]] with motion = \"piston\", found " +
                         std::to_string(pistons));
   }
 }
@@ -943,9 +1043,9 @@ std::pair<std::size_t, std::size_t> longest_dotted_chain(const std::string& text
 }  // namespace
 
 Case parse_case_table(const toml::table& t, const std::string& source_text) {
-  check_keys(
-      t, "",
-      {"case", "fluid", "resolution", "domain", "wall", "wave", "measure", "numerics", "run"});
+  check_keys(t, "",
+             {"case", "fluid", "resolution", "domain", "wall", "wave", "damping", "measure",
+              "numerics", "run"});
   Case c;
   c.source_text = source_text;
   parse_case_name(t, c);
@@ -954,6 +1054,7 @@ Case parse_case_table(const toml::table& t, const std::string& source_text) {
   parse_fluid(t, c);   // the rest after the domain: checked against it
   parse_walls(t, c);
   parse_wave(t, c);
+  parse_damping(t, c);
   parse_measure(t, c);
   parse_numerics(t, c);
   parse_run(t, c);

@@ -13,12 +13,15 @@
 #include "measures/measures.hpp"
 #include "output/hdf5_writer.hpp"
 #include "physics/eos_tait.hpp"
+#include "waves/linear.hpp"
+#include "waves/solitary.hpp"
 
 namespace overtop {
 
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kPi = 3.14159265358979323846;
 constexpr double kLimitingSolitary = 0.78;  // H/d above which no solitary wave exists
 constexpr std::int8_t kFluid = static_cast<std::int8_t>(Kind::Fluid);
 constexpr std::int8_t kMoving = static_cast<std::int8_t>(Kind::Moving);
@@ -33,6 +36,28 @@ std::string fmt(double v) {
   s.precision(6);
   s << v;
   return s.str();
+}
+
+/// The face of the piston paddle at rest: the largest x of the moving wall's points.
+double paddle_face_x(const std::vector<WallSpec>& walls) {
+  double x = -std::numeric_limits<double>::infinity();
+  for (const WallSpec& wall : walls)
+    if (wall.motion != MotionType::None)
+      for (const Vec2& p : wall.points) x = std::max(x, p.x());
+  return x;
+}
+
+/// Regular and irregular waves: H (Hm0) below Miche's limit at the (peak) period; sets the
+/// wavelength.
+void check_steepness(const WaveSpec& w, double depth, double gravity, double& wave_length) {
+  const double k = waves::wave_number(2.0 * kPi / w.period, depth, gravity);
+  wave_length = 2.0 * kPi / k;
+  const double limit = waves::miche_limit_height(k, depth);
+  if (!(w.height < limit))
+    throw CaseError("wave.height", fmt(w.height) + " m is at or above the breaking limit " +
+                                       fmt(limit) + " m of a wave of period " + fmt(w.period) +
+                                       " s in " + fmt(depth) +
+                                       " m of water (Miche 1944: 0.142 L tanh kh)");
 }
 
 }  // namespace
@@ -81,10 +106,11 @@ void Simulation::build_scene() {
   std::function<double(double)> surface_offset = [](double) { return 0.0; };
   std::unique_ptr<waves::SolitaryWave> initial_wave;
   const WaveSpec& w = c.wave;
-  if (w.type == WaveSpec::Type::Solitary) {
+  if (w.type != WaveSpec::Type::None) {
     if (std::isnan(res_.swl))
-      throw CaseError("wave", "a solitary wave needs a fluid region given by a still-water level");
-    const double x_ref = w.method == WaveSpec::Method::InitialCondition ? w.crest_x : w.start_x;
+      throw CaseError("wave", "a wave needs a fluid region given by a still-water level");
+    const double x_ref =
+        w.method == WaveSpec::Method::InitialCondition ? w.crest_x : paddle_face_x(c.walls);
     double d = w.depth;
     if (!(d > 0.0)) {
       d = res_.swl - geometry::bed_elevation(c.walls, x_ref, res_.swl);
@@ -93,10 +119,11 @@ void Simulation::build_scene() {
                                           fmt(x_ref) + " m; give wave.depth");
     }
     res_.wave_depth = d;
-    if (w.height / d >= kLimitingSolitary)
+    if (w.type == WaveSpec::Type::Solitary && w.height / d >= kLimitingSolitary)
       throw CaseError("wave.height", "H/d = " + fmt(w.height / d) +
                                          " is at or above the limiting solitary-wave height " +
                                          fmt(kLimitingSolitary));
+    if (w.type != WaveSpec::Type::Solitary) check_steepness(w, d, c.gravity, res_.wave_length);
     if (w.method == WaveSpec::Method::InitialCondition) {
       initial_wave = std::make_unique<waves::SolitaryWave>(w.height, d, c.gravity, w.theory);
       const double half = initial_wave->half_length(0.05);
@@ -110,9 +137,10 @@ void Simulation::build_scene() {
       const double xc = w.crest_x;
       surface_offset = [wave, xc](double x) { return wave->eta(x - xc); };
     } else {
-      paddle_wave_ = std::make_unique<waves::SolitaryWave>(w.height, d, c.gravity, w.theory);
+      paddle_ = waves::make_paddle(w, d, c.gravity);
     }
   }
+  for (const DampingSpec& z : c.damping) damping_.emplace_back(z);
 
   // Fluid on the lattice, and the reference height for the sound speed.
   const auto fluid = geometry::fill_fluid(c, dp, surface_offset);
@@ -154,10 +182,13 @@ void Simulation::build_scene() {
                  moving ? Kind::Moving : Kind::Boundary, next_id++,
                  static_cast<float>(walls.normal[k].x()), static_cast<float>(walls.normal[k].y()));
   }
-  if (paddle_wave_) {
-    double x_front = -std::numeric_limits<double>::infinity();
+  if (paddle_) {
+    double x_front = -std::numeric_limits<double>::infinity(), x_rear = -x_front;
     for (std::size_t i = 0; i < P_.size(); ++i)
-      if (P_.kind[i] == kMoving) x_front = std::max(x_front, P_.x[i]);
+      if (P_.kind[i] == kMoving)
+        x_front = std::max(x_front, P_.x[i]), x_rear = std::min(x_rear, P_.x[i]);
+    const auto [X_min, X_max] = paddle_->excursion(c.run.end_time);
+    res_.paddle_stroke = X_max - X_min;
     // The stroke must fit in front of the paddle: before the domain's end and before any fixed
     // wall standing in the water column (beds below it do not count).
     double x_block = c.x_max;
@@ -166,10 +197,25 @@ void Simulation::build_scene() {
       if (P_.kind[i] == static_cast<std::int8_t>(Kind::Boundary) && P_.x[i] > x_front &&
           P_.y[i] > y_bed + dp && P_.y[i] < res_.swl)
         x_block = std::min(x_block, P_.x[i] - 2.0 * dp);
-    if (x_front + paddle_wave_->stroke() > x_block)
-      throw CaseError("wave.height", "the paddle stroke " + fmt(paddle_wave_->stroke()) +
+    if (x_front + X_max > x_block)
+      throw CaseError("wave.height", "the paddle stroke " + fmt(X_max) +
                                          " m does not fit in front of the paddle (free length " +
                                          fmt(x_block - x_front) + " m)");
+    // Behind it: the paddle stays in the domain, and a bed runs under its face at its rearmost.
+    if (x_rear + X_min < c.x_min)
+      throw CaseError("wave.height", "the paddle's backward stroke " + fmt(-X_min) +
+                                         " m takes it out of the domain (x_min = " + fmt(c.x_min) +
+                                         " m)");
+    double x_bed_start = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < P_.size(); ++i)
+      if (P_.kind[i] == static_cast<std::int8_t>(Kind::Boundary) && P_.y[i] < y_bed)
+        x_bed_start = std::min(x_bed_start, P_.x[i]);
+    if (x_bed_start > x_front + X_min)
+      throw CaseError("wave.height", "the paddle's backward stroke " + fmt(-X_min) +
+                                         " m takes its face off the bed (the bed's particles "
+                                         "start at x = " +
+                                         fmt(x_bed_start) +
+                                         " m): extend the bed behind the paddle");
   }
 
   // Neighbour grid over the domain with a margin; brute force is one cell holding everything.
@@ -227,6 +273,8 @@ std::string Simulation::physics_description() const {
   d += "; equation of state Tait (Monaghan 1994), gamma " + fmt(case_.numerics.gamma);
   d += "; integrator " + std::string(integrator_->name());
   d += case_.numerics.dt_fixed > 0.0 ? "; fixed dt" : "; variable dt (Monaghan & Kos 1999)";
+  if (paddle_) d += "; " + paddle_->description();
+  for (const waves::DampingZone& zone : damping_) d += "; " + zone.description();
   return d;
 }
 
@@ -285,9 +333,9 @@ InteractionStats Simulation::evaluate() {
 }
 
 void Simulation::move_walls(Particles& P, double t) const {
-  if (!paddle_wave_) return;
-  const double X = paddle_wave_->piston_x(t);
-  const auto U = static_cast<float>(paddle_wave_->piston_u(t));
+  if (!paddle_) return;
+  const double X = paddle_->x(t);
+  const auto U = static_cast<float>(paddle_->u(t));
   for (std::size_t i = 0; i < P.size(); ++i)
     if (P.kind[i] == kMoving) {
       P.x[i] = rest_x_[P.id[i]] + X;
@@ -309,6 +357,7 @@ void Simulation::step() {
   integrator_->advance(
       P_, t_, dt_, [this] { return evaluate(); },
       [this](Particles& P, double t) { move_walls(P, t); });
+  for (const waves::DampingZone& zone : damping_) zone.apply(P_, dt_);
   t_ += dt_;
   ++step_;
   if (case_.overtopping.enabled)
@@ -386,7 +435,7 @@ void Simulation::define_series() {
         "net volume per metre of crest that crossed measure.overtopping.x");
     col("overtopping_discharge", "m3/s/m", "overtopping discharge since the previous sample");
   }
-  if (paddle_wave_) col("paddle_x", "m", "piston displacement from rest");
+  if (paddle_) col("paddle_x", "m", "piston displacement from rest");
 }
 
 void Simulation::record_series() {
@@ -415,7 +464,7 @@ void Simulation::record_series() {
     row.push_back(span > 0.0 ? (overtopped_ - overtopped_at_last_sample_) / span : 0.0);
     overtopped_at_last_sample_ = overtopped_;
   }
-  if (paddle_wave_) row.push_back(paddle_wave_->piston_x(t_));
+  if (paddle_) row.push_back(paddle_->x(t_));
   t_last_sample_ = t_;
   series_.rows.push_back(std::move(row));
 }
@@ -454,6 +503,8 @@ RunResult Simulation::run(const RunOptions& options) {
     out->set_attribute("particle_mass", res_.mass, "kg/m");
     out->set_attribute("still_water_level", res_.swl, "m");
     out->set_attribute("wave_depth", res_.wave_depth, "m");
+    out->set_attribute("wave_length", res_.wave_length, "m");
+    out->set_attribute("paddle_stroke", res_.paddle_stroke, "m");
     out->set_attribute("dt_initial", res_.dt_initial, "s");
     out->set_attribute("dt_min", res_.dt_min, "s");
     out->set_attribute("series_interval", res_.series_interval, "s");

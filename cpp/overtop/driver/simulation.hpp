@@ -13,7 +13,8 @@
 #include "neighbours/cell_list.hpp"
 #include "particles/particles.hpp"
 #include "physics/interactions.hpp"
-#include "waves/solitary.hpp"
+#include "waves/damping.hpp"
+#include "waves/paddle.hpp"
 
 namespace overtop {
 
@@ -28,6 +29,8 @@ struct Resolved {
   double particle_volume = 0;  // dp^2, m^3/m
   double swl = 0;              // still-water level (y of the first level region; NaN if none), m
   double wave_depth = 0;       // d of the wave, m
+  double wave_length = 0;      // regular: L at T; irregular: at Tp (linear dispersion), m
+  double paddle_stroke = 0;    // largest minus smallest paddle displacement over the run, m
   double dt_initial = 0;       // s
   double dt_min = 0;           // s, guard
   double series_interval = 0;  // s
@@ -124,7 +127,8 @@ class Simulation {
   PermuteScratch permute_scratch_;  // sort_and_bin's reorder buffers, reused every step
   std::unique_ptr<Interaction> interaction_;
   std::unique_ptr<Integrator> integrator_;
-  std::unique_ptr<waves::SolitaryWave> paddle_wave_;
+  std::unique_ptr<waves::Paddle> paddle_;     // the wavemaker's signal, if any
+  std::vector<waves::DampingZone> damping_;  // [[damping]] zones, applied after each step
   std::vector<double> rest_x_;  // by particle id: rest x of moving wall particles
   InteractionStats last_stats_;
   double t_ = 0, dt_ = 0, next_series_ = 0;

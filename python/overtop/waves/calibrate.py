@@ -178,7 +178,7 @@ def _wave_geometry(case: dict[str, Any]) -> tuple[str, float, float, float]:
     if method == "initial-condition":
         return method, d, g, float(wave["crest_x"])
     # piston: the paddle's front (its wall's largest x) when it starts from rest
-    paddles = [w for w in case.get("wall", []) if w.get("motion") == "piston-solitary"]
+    paddles = [w for w in case.get("wall", []) if w.get("motion") in ("piston", "piston-solitary")]
     x_front = max(p[0] for p in paddles[0]["points"])
     return method, d, g, x_front
 
