@@ -140,15 +140,17 @@ def test_engine_paddle_is_biesel_and_madsen(flume: tuple[dict, overtop.Run]) -> 
 
 
 def test_regular_wave_height_and_period_at_the_gauges(flume: tuple[dict, overtop.Run]) -> None:
-    """Zero-down-crossing H and T of the steady waves 1 to 1.5 wavelengths from the paddle.
+    """Zero-down-crossing H and T of the steady waves 1 to 1.25 wavelengths from the paddle.
 
-    Expected: linear theory gives H at the paddle, and an SPH wave loses height to the artificial
-    viscosity nu = alpha h c0 / 8 (Monaghan 1992) at the rate 2 nu k^2 per second: here
-    nu = 5.9e-4 m2/s and the wave, at the group velocity 0.84 m/s, arrives 5.1 % (1 L) to 7.4 %
-    (1.5 L) lower. Measured (d/dp = 10, H/dp = 2): -7.5 % to -8.1 % (and -6 % at d/dp = 16). The
-    gauge resolves H to about 0.1 dp = 5 % of H/dp = 2. Tolerance: 10 %; the period within 1 %.
-    A paddle without the transfer function (S = H) would make a wave 13 % low, one with S/H
-    inverted 33 % high.
+    Expected: linear theory gives H, and an SPH wave at this resolution arrives lower. The
+    artificial viscosity, nu = alpha h c0 / 8 = 5.9e-4 m2/s at most (Monaghan 1992; it acts on
+    approaching pairs only), damps a wave at 2 nu k^2 per second: up to 5 % by 1 L at the group
+    velocity 0.84 m/s. Without it (laminar viscosity) the wave came out 6 % low at 1 L, and 5-6 %
+    low at d/dp = 16 with it: the coarse fill (d/dp = 10, H/dp = 2, the gauge resolves about
+    0.1 dp = 5 % of H) accounts for the rest. Measured: -8.0 % at 1.05 m, -8.8 % at 1.30 m
+    (mean 0.0367 m), T within 0.4 %. Tolerance: 10 % below the target, none above it; the period
+    within 1 %. A paddle without the transfer function (S = H) would make the wave 13 % lower
+    still, one with S/H inverted 33 % higher.
     """
     case, run = flume
     w = case["wave"]
@@ -199,7 +201,8 @@ def test_damping_zone_absorbs_the_wave_train(tmp_path: Path) -> None:
     """The train passes the gauge (2.5-4 s), reaches the end wall and, without damping, comes back
     past the gauge (5.5-7 s). The rms elevation there, relative to the incident train's: measured
     0.47 without the zone (the reflected train, less what the coarse SPH dissipates) and 0.037
-    with it; required: below 0.1 with, above 0.3 without, and the zone 5 x better at least."""
+    with it; required: below 0.1 with, above 0.3 without, and the zone 5 x better at least.
+    Two runs of 800 particles, about 5 s each on one thread."""
     ratios = {}
     for damping in (False, True):
         run = overtop.simulate(short_train_flume(damping), output=tmp_path / f"{damping}.h5",
@@ -275,3 +278,27 @@ def test_bad_scenes_name_the_key() -> None:
     info = overtop.describe(load_example())
     assert info["wave_length"] == pytest.approx(1.0521, abs=1e-4)
     assert info["wave_depth"] == pytest.approx(0.2)
+
+
+@pytest.mark.slow
+def test_reflection_coefficient_with_and_without_damping(tmp_path: Path) -> None:
+    """The example run for 12 s, with its damping zone and without: the incident and reflected
+    waves split at the 5 gauges (1 to 2 L out) over 8-11.6 s (4 periods), after the wave reflected
+    by the end wall has come back past them. Required: Kr below 0.1 with the zone (the issue's
+    figure), above 0.5 without it (a vertical wall reflects nearly all). Measured: 0.019 with,
+    0.69 without. About 2 minutes on one thread."""
+    kr = {}
+    for damping in (True, False):
+        case = load_example()
+        case["run"].update(end_time=12.0, output_interval=4.0)
+        if not damping:
+            case.pop("damping")
+        run = overtop.simulate(case, output=tmp_path / f"{damping}.h5", threads=1)
+        t = run.series["time"]
+        window = (t >= 8.0) & (t <= 8.0 + 4 * 0.9)
+        a_in, a_re, kr[damping] = incident_reflected(
+            t[window], run.series["gauge_eta"][window], run.gauge_x, 0.9, 0.2
+        )
+        assert 2 * a_in == pytest.approx(case["wave"]["height"], rel=0.15)
+    assert kr[True] < 0.1, kr
+    assert kr[False] > 0.5, kr
