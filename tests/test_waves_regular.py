@@ -173,6 +173,23 @@ def test_regular_wave_height_and_period_at_the_gauges(flume: tuple[dict, overtop
     assert group_velocity(w["period"], 0.2) == pytest.approx(0.843, abs=1e-3)
 
 
+def test_engine_irregular_paddle_matches_python(tmp_path: Path) -> None:
+    """An irregular sea in the example flume for 0.6 s: the engine's paddle_x is the sum of the
+    seeded JONSWAP components through Biesel, as overtop.waves draws them (to 1e-9 m)."""
+    case = load_example()
+    case["wave"] = {"type": "irregular", "height": 0.03, "period": 1.0, "seed": 7,
+                    "components": 100, "ramp_time": 0.3}
+    case["run"].update(end_time=0.6, output_interval=0.6)
+    run = overtop.simulate(case, output=tmp_path / "irregular.h5", threads=1)
+    t = run.series["time"]
+    c = irregular_components(0.03, 1.0, components=100, seed=7)
+    x = irregular_paddle_x(t, c, 0.2, ramp_time=0.3)
+    assert np.abs(x).max() > 1e-3
+    assert np.abs(run.series["paddle_x"] - x).max() < 1e-9
+    assert "JONSWAP (Hasselmann et al. 1973)" in run.attrs["physics"]
+    assert "seed 7 (SplitMix64)" in run.attrs["physics"]
+
+
 # ---------------------------------------------------------------------------------------------
 # the damping zone
 # ---------------------------------------------------------------------------------------------
