@@ -78,7 +78,8 @@ def test_spectra_integrate_to_hm0() -> None:
     hm0, tp = 0.08, 1.4
     f = np.linspace(1e-4, 40.0 / tp, 400_001)
     for s in (pierson_moskowitz_spectrum(f, hm0, tp), jonswap_spectrum(f, hm0, tp, gamma=1.0)):
-        assert np.trapezoid(s, f) == pytest.approx(hm0**2 / 16, rel=1e-5)
+        m0 = float(np.sum(0.5 * (s[1:] + s[:-1]) * np.diff(f)))  # trapezoid (numpy 1 and 2)
+        assert m0 == pytest.approx(hm0**2 / 16, rel=1e-5)
     assert np.allclose(
         jonswap_spectrum(f, hm0, tp, gamma=1.0), pierson_moskowitz_spectrum(f, hm0, tp), rtol=1e-5
     )
