@@ -97,14 +97,19 @@ struct Numerics {
   int verlet_steps = 40;   // Verlet: an Euler step every N steps
   double cfl = 0.2;
   double dt_fixed = 0.0;   // s; > 0 disables the variable time step
-  double dt_min = 0.0;     // s; guard: the run stops if dt falls below it; 0 = 1e-4 * initial dt
+  double dt_min = 0.0;     // s; guard: the run stops if dt falls below it; 0 = see below
+  // The default guard as a fraction of the initial time step: the one value the driver uses and
+  // the parameter registry documents.
+  static constexpr double kDtMinFraction = 1e-3;
   NeighbourSearchType neighbour_search = NeighbourSearchType::CellList;
 };
 
 struct RunSpec {
+  // The default series interval is the output interval divided by this (driver and registry).
+  static constexpr int kSeriesPerOutput = 20;
   double end_time = 1.0;         // s
   double output_interval = 0.1;  // s between particle snapshots
-  double series_interval = 0.0;  // s between time-series samples; 0 = every 10 steps
+  double series_interval = 0.0;  // s between time-series samples; 0 = see kSeriesPerOutput
   int threads = 0;               // 0 = OpenMP default
 };
 

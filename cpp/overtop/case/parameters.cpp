@@ -241,14 +241,16 @@ std::vector<ParameterInfo> build_registry() {
       real("numerics.dt_fixed", "s", n.dt_fixed, Bounds::at_least(0),
            "fixed time step; 0 = variable time step"),
       real("numerics.dt_min", "s", n.dt_min, Bounds::at_least(0),
-           "the run stops if dt falls below it; 0 = 1e-4 * initial dt"),
+           "the run stops if dt falls below it; 0 = " + format_bound(Numerics::kDtMinFraction) +
+               " * initial dt"),
       choice("numerics.neighbour_search", n.neighbour_search, "neighbour search"),
 
       required(real("run.end_time", "s", d.run.end_time, Bounds::greater(0), "simulated time")),
       real("run.output_interval", "s", d.run.output_interval, Bounds::greater(0),
            "time between particle snapshots; at most run.end_time"),
       real("run.series_interval", "s", d.run.series_interval, Bounds::at_least(0),
-           "time between time-series samples; 0 = every 10 steps"),
+           "time between time-series samples; 0 = run.output_interval / " +
+               std::to_string(RunSpec::kSeriesPerOutput)),
       integer("run.threads", d.run.threads, Bounds::closed(0, 1024),
               "OpenMP threads; 0 = OpenMP default"),
 

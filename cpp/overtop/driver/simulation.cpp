@@ -198,9 +198,10 @@ void Simulation::build_scene() {
   }
 
   res_.dt_initial = nm.dt_fixed > 0.0 ? nm.dt_fixed : nm.cfl * res_.h / res_.c0;
-  res_.dt_min = nm.dt_min > 0.0 ? nm.dt_min : 1e-3 * res_.dt_initial;
-  res_.series_interval =
-      c.run.series_interval > 0.0 ? c.run.series_interval : c.run.output_interval / 20.0;
+  res_.dt_min = nm.dt_min > 0.0 ? nm.dt_min : Numerics::kDtMinFraction * res_.dt_initial;
+  res_.series_interval = c.run.series_interval > 0.0
+                             ? c.run.series_interval
+                             : c.run.output_interval / RunSpec::kSeriesPerOutput;
   res_.film = c.runup.film_thickness > 0.0 ? c.runup.film_thickness : dp;
 
   terms::Constants k{};
