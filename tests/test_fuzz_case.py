@@ -477,14 +477,9 @@ def test_fuzz_long_line_mutations(tally_report: None, text: str) -> None:
     check(text, build=True)
 
 
-# ---- found by the fuzzer outside the parser (strict xfails: they pass once fixed) -------------
+# ---- found by the fuzzer outside the parser (fixed; kept as regression tests) -----------------
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="bindings/bind_case.cpp put_value casts Python ints to int64_t: 2**70 raises "
-    "pybind11's RuntimeError instead of a CaseError at run.end_time",
-)
 def test_dict_door_huge_int_is_a_case_error() -> None:
     doc = copy.deepcopy(SHIPPED_CASES["validation/hydrostatic_tank.toml"])
     doc["run"]["end_time"] = 2**70
@@ -492,11 +487,6 @@ def test_dict_door_huge_int_is_a_case_error() -> None:
         overtop.validate(doc)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="bindings/bind_case.cpp to_table recurses once per level: a dict nested 200 000 "
-    "deep overflows the C stack (segfault) instead of a CaseError",
-)
 def test_dict_door_deep_nesting_is_a_case_error() -> None:
     code = (
         "import overtop\n"
@@ -512,13 +502,16 @@ def test_dict_door_deep_nesting_is_a_case_error() -> None:
     assert p.returncode == 0, f"exit status {p.returncode}"
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="python/overtop/simulate.py _case_source reads a case file with read_text(utf-8): "
-    "invalid UTF-8 raises UnicodeDecodeError (overtop-run gives a CaseError at <toml>)",
-)
 def test_case_file_with_invalid_utf8_is_a_case_error(tmp_path: Path) -> None:
     bad = tmp_path / "bad.toml"
     bad.write_bytes(b'[case]\nname = "\xff\xfe"\n')
-    with pytest.raises(overtop.CaseError):
-        overtop.validate(bad)
+    for door in (overtop.validate, overtop.describe, overtop.simulate):
+        with pytest.raises(overtop.CaseError, match="utf-8|UTF-8"):
+            door(bad)
+
+
+def test_dict_door_self_containing_dict_is_a_case_error() -> None:
+    d: dict[str, Any] = {}
+    d["a"] = d
+    with pytest.raises(overtop.CaseError, match="nested more than 64 levels"):
+        overtop.validate({"case": d})

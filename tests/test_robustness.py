@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import copy
 import os
+import re
 import resource
 import shutil
 import signal
@@ -163,25 +164,30 @@ def test_sigint_in_python_finishes_the_file_and_raises_keyboard_interrupt(tmp_pa
         assert len(f["snapshots"]) >= 2
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="overtop.simulate installs no SIGTERM handler: Python dies at once and leaves "
-    "RUN.h5.partial (readable, every flushed snapshot, status 'running'); see docs/robustness.md",
-)
 def test_sigterm_in_python_finishes_the_file(tmp_path: Path) -> None:
     proc, out = _start_python_run(tmp_path)
     try:
         proc.send_signal(signal.SIGTERM)
-        proc.communicate(timeout=60)
+        _, stderr = proc.communicate(timeout=60)
     finally:
         if proc.poll() is None:
             proc.kill()
-    partial = out.with_name("py.h5.partial")
-    if partial.exists():  # what happens today: still a consistent file, h5py reads it
-        with h5py.File(partial, "r") as f:
-            assert f.attrs["complete"] == 0 and len(f["snapshots"]) >= 2
-    with h5py.File(out, "r") as f:
-        assert f.attrs["complete"] == 0
+    assert proc.returncode == 128 + signal.SIGTERM, stderr  # SystemExit(143)
+    assert not out.with_name("py.h5.partial").exists()
+    with h5py.File(out, "r") as f:  # renamed from .partial: finished
+        assert f.attrs["complete"] == 0 and str(f.attrs["status"]).startswith("interrupted")
+        assert len(f["snapshots"]) >= 2
+
+
+def test_a_sigterm_handler_of_the_caller_is_left_alone(tmp_path: Path) -> None:
+    seen: list[int] = []
+    previous = signal.signal(signal.SIGTERM, lambda signum, frame: seen.append(signum))
+    try:
+        overtop.simulate(_tank(end_time=0.01, output_interval=0.01), output=tmp_path / "h.h5")
+        assert signal.getsignal(signal.SIGTERM) is not signal.SIG_DFL
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+    assert signal.getsignal(signal.SIGTERM) == previous and not seen
 
 
 # ---- unstable runs --------------------------------------------------------------------------
@@ -378,40 +384,50 @@ def test_output_that_cannot_fit_on_the_disk_is_refused_before_the_run(tmp_path: 
     assert not list(tmp_path.glob("big.h5*"))
 
 
+# A file-size limit stands in for a full disk: writes and posix_fallocate beyond it fail with
+# EFBIG as they would with ENOSPC. 400 kB is reached at the fourth snapshot of this run.
+FILE_SIZE_LIMIT = 400_000
+
+
+def _limit_file_size() -> None:
+    resource.setrlimit(resource.RLIMIT_FSIZE, (FILE_SIZE_LIMIT, FILE_SIZE_LIMIT))
+    signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+
+
+def _check_kept_after_output_error(out: Path) -> None:
+    """The file has its final name, opens, says complete = 0 with the error in `status`, and
+    holds full snapshots and the series up to the failure."""
+    assert out.is_file() and not out.with_name(out.name + ".partial").exists()
+    with h5py.File(out, "r") as f:
+        assert f.attrs["complete"] == 0
+        assert str(f.attrs["status"]).startswith("failed: output error: no room on the disk")
+        names = sorted(f["snapshots"])
+        assert len(names) >= 2
+        n = int(f.attrs["n_particles"])
+        for name in names:
+            assert f["snapshots"][name]["x"].shape == (n,)
+        assert f["series/time"][-1] >= f["snapshots"][names[-1]].attrs["time"]
+    run = overtop.Run(out)
+    assert not run.complete and run.n_snapshots == len(names)
+
+
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="RLIMIT_FSIZE, Linux")
 def test_disk_full_during_the_run_fails_cleanly(tmp_path: Path) -> None:
-    """A write that fails half-way (the file size limit stands in for a full disk: the write
-    returns EFBIG as it would ENOSPC) stops the run with exit status 1 and the reason, never a
-    crash, and leaves no file that says it is complete."""
+    """A snapshot that the disk cannot hold stops the run with exit status 1 and the reason,
+    before it is written: the file keeps everything written so far and says why it stopped."""
     case = _write_case(tmp_path, _tank(end_time=0.2, output_interval=0.01))
     out = tmp_path / "full.h5"
-
-    def limit_file_size() -> None:
-        resource.setrlimit(resource.RLIMIT_FSIZE, (60_000, 60_000))
-        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
-
-    p = _cli(case, "-o", out, "-q", preexec_fn=limit_file_size)
+    p = _cli(case, "-o", out, "-q", preexec_fn=_limit_file_size)
     assert p.returncode == 1, p.stderr
-    assert "overtop-run: error: output:" in p.stderr
-    for f in (out, tmp_path / "full.h5.partial"):
-        if f.exists():
-            try:
-                with h5py.File(f, "r") as h:
-                    complete = int(h.attrs.get("complete", 0))
-            except (OSError, RuntimeError, KeyError):
-                complete = 0  # unreadable: not presented as complete either
-            assert complete == 0
+    assert "overtop-run: error: output: no room on the disk for snapshot" in p.stderr
+    assert "File too large" in p.stderr and "keeps everything written before" in p.stderr
+    _check_kept_after_output_error(out)
 
 
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="RLIMIT_FSIZE, Linux")
-@pytest.mark.xfail(
-    strict=True,
-    reason="output/hdf5_writer.cpp: after a failed write H5Fclose fails and leaves the file id "
-    "open; HDF5's exit handler (H5_term_library -> H5F__close_cb) then segfaults, so a Python "
-    "process that caught the OutputError dies at exit (overtop-run avoids it with _Exit)",
-)
 def test_disk_full_in_python_raises_output_error_and_exits_cleanly(tmp_path: Path) -> None:
     case = _write_case(tmp_path, _tank(end_time=0.2, output_interval=0.01))
+    out = tmp_path / "full.h5"
     code = (
         "import sys, overtop\n"
         "try:\n"
@@ -419,21 +435,17 @@ def test_disk_full_in_python_raises_output_error_and_exits_cleanly(tmp_path: Pat
         "except overtop.OutputError as e:\n"
         "    print('OutputError', e)\n"
     )
-
-    def limit_file_size() -> None:
-        resource.setrlimit(resource.RLIMIT_FSIZE, (60_000, 60_000))
-        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
-
     p = subprocess.run(
-        [sys.executable, "-c", code, str(case), str(tmp_path / "full.h5")],
+        [sys.executable, "-c", code, str(case), str(out)],
         capture_output=True,
         text=True,
         check=False,
         timeout=120,
-        preexec_fn=limit_file_size,
+        preexec_fn=_limit_file_size,
     )
-    assert "OutputError" in p.stdout
-    assert p.returncode == 0, f"exit status {p.returncode}"
+    assert "OutputError" in p.stdout and "no room on the disk" in p.stdout, p.stdout + p.stderr
+    assert p.returncode == 0, f"exit status {p.returncode}: {p.stderr}"
+    _check_kept_after_output_error(out)
 
 
 # ---- memory and absurd values ---------------------------------------------------------------
@@ -563,6 +575,27 @@ def test_absurd_values_are_rejected_with_key_and_reason(
             overtop.validate(form)
         assert str(info.value).startswith(key + ": "), str(info.value)
         assert reason in str(info.value)
+
+
+def test_fluid_behind_a_wall_is_refused_before_building(tmp_path: Path) -> None:
+    """A one-sided plate standing in the water leaves water on its solid side, against its
+    particles; a polygon drawn through the tank wall would be cut off there. Both are refused,
+    from both doors, with the region and a place."""
+    plate = _tank()
+    plate["wall"].append({"points": [[0.1, 0.0], [0.1, 0.15]]})  # fluid on its left only
+    through = _tank()
+    through["fluid"]["region"].append(
+        {"polygon": [[0.15, 0.0], [0.245, 0.0], [0.245, 0.05], [0.15, 0.05]]}
+    )
+    for case, key, reason in (
+        (plate, "fluid.region[0]", "behind wall[1]"),
+        (through, "fluid.region[1].polygon", "reaches through a wall"),
+    ):
+        with pytest.raises(overtop.CaseError, match=re.escape(key) + ".*" + re.escape(reason)):
+            overtop.describe(case)
+        p = _cli(_write_case(tmp_path, case), "-o", tmp_path / "x.h5", "-q")
+        assert p.returncode == 1 and key in p.stderr and reason in p.stderr, p.stderr
+        assert not list(tmp_path.glob("x.h5*"))
 
 
 def test_zero_gravity_with_a_sound_speed_is_a_valid_case(tmp_path: Path) -> None:

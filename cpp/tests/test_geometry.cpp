@@ -181,6 +181,78 @@ TEST_CASE("fill_fluid: lattice counts and clearance from the walls") {
   }
 }
 
+TEST_CASE("fill_fluid: lattice points a million rows apart are distinct") {
+  // Two one-point regions, at column 0 row 1000003 and at column 1 row 0: with the old lattice
+  // key i * 1000003 + j they shared a key and the second point was dropped.
+  const double dp = 1.0;
+  Case c;
+  c.dp = dp;
+  c.x_min = -1.0, c.x_max = 3.0, c.y_min = -1.0, c.y_max = 2e6;
+  auto cell = [&](long long i, long long j) {
+    FluidRegionSpec r;
+    r.kind = FluidRegionSpec::Kind::Polygon;
+    const double x = static_cast<double>(i) * dp, y = static_cast<double>(j) * dp;
+    r.polygon = {Vec2(x + 0.25, y + 0.25), Vec2(x + 0.75, y + 0.25), Vec2(x + 0.75, y + 0.75),
+                 Vec2(x + 0.25, y + 0.75)};
+    return r;
+  };
+  c.fluid = {cell(0, 1000003), cell(1, 0)};
+  const FluidPoints fp = fill_fluid(c, dp, [](double) { return 0.0; });
+  REQUIRE(fp.pos.size() == 2u);
+  CHECK(fp.pos[0].y() == doctest::Approx(1000003.5));
+  CHECK(fp.pos[1].y() == doctest::Approx(0.5));
+  c.fluid = {cell(1, 0), cell(1, 0)};  // overlapping regions still give each point once
+  CHECK(fill_fluid(c, dp, [](double) { return 0.0; }).pos.size() == 1u);
+}
+
+TEST_CASE("fluid_behind_walls and polygon_points_through_walls: fluid on the solid side") {
+  const double dp = 0.01;
+  Case c;
+  c.dp = dp;
+  c.x_min = -0.1, c.x_max = 0.4, c.y_min = -0.1, c.y_max = 0.3;
+  FluidRegionSpec level;
+  level.kind = FluidRegionSpec::Kind::Level;
+  level.level = 0.1, level.x_min = 0.0, level.x_max = 0.3;
+  c.fluid = {level};
+  auto behind = [&] {
+    const FluidPoints fp = fill_fluid(c, dp, [](double) { return 0.0; });
+    return fluid_behind_walls(fp.pos, c.walls, dp, 3);
+  };
+
+  SUBCASE("a tank walked the right way: none") {
+    c.walls = {tank(0.3, 0.2)};
+    CHECK(behind().empty());
+    CHECK(polygon_points_through_walls(c, dp, 3).empty());
+  }
+  SUBCASE("a one-sided plate standing in the water: the water behind it, next to the bed") {
+    c.walls = {tank(0.3, 0.2), wall({Vec2(0.15, 0.0), Vec2(0.15, 0.15)})};  // fluid at x < 0.15
+    const auto b = behind();
+    REQUIRE(!b.empty());
+    CHECK(b.front().wall == 1);
+  }
+  SUBCASE("a bed walked the wrong way between two side walls") {
+    c.walls = {wall({Vec2(0.0, 0.2), Vec2(0.0, 0.0)}), wall({Vec2(0.3, 0.0), Vec2(0.0, 0.0)}),
+               wall({Vec2(0.3, 0.0), Vec2(0.3, 0.2)})};
+    const auto b = behind();
+    REQUIRE(!b.empty());
+    CHECK(b.front().wall == 1);
+  }
+  SUBCASE("a polygon reaching through the tank's side wall") {
+    c.walls = {tank(0.3, 0.2)};
+    FluidRegionSpec box;
+    box.kind = FluidRegionSpec::Kind::Polygon;
+    box.polygon = {Vec2(0.2, 0.0), Vec2(0.38, 0.0), Vec2(0.38, 0.1), Vec2(0.2, 0.1)};
+    c.fluid = {level, box};
+    const auto t = polygon_points_through_walls(c, dp, 3);
+    REQUIRE(!t.empty());
+    CHECK(t.front().region == 1);
+    CHECK(t.front().point.x() > 0.3 + 4 * dp);
+    box.polygon = {Vec2(0.2, 0.0), Vec2(0.32, 0.0), Vec2(0.32, 0.1), Vec2(0.2, 0.1)};
+    c.fluid = {level, box};  // into the wall's own thickness only: cut off, not an error
+    CHECK(polygon_points_through_walls(c, dp, 3).empty());
+  }
+}
+
 TEST_CASE("point_in_polygon: convex and concave, either orientation") {
   const std::vector<Vec2> ell = {Vec2(0, 0), Vec2(2, 0), Vec2(2, 1),
                                  Vec2(1, 1), Vec2(1, 2), Vec2(0, 2)};

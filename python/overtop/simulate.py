@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
+import signal
 import sys
+import threading
 import time
 import tomllib
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -27,7 +30,13 @@ def _case_source(case: CaseLike) -> str | dict[str, Any]:
         path = Path(case)
         if not path.is_file():
             raise _core.CaseError(f"<file>: cannot open '{path}'")
-        return path.read_text(encoding="utf-8")
+        raw = path.read_bytes()
+        try:
+            return raw.decode("utf-8")
+        except UnicodeDecodeError as e:
+            # The engine's parser names the place, as overtop-run does for the same file.
+            _core.validate_case(raw)
+            raise _core.CaseError(f"<toml>: {path}: not UTF-8 text ({e.reason})") from None
     if isinstance(case, str):
         return case
     raise TypeError(f"case: expected a path, TOML text or a dict, got {type(case).__name__}")
@@ -55,6 +64,35 @@ def describe(case: CaseLike) -> dict[str, Any]:
 def parameters() -> list[dict[str, str]]:
     """The engine's parameter registry (key, type, unit, default, allowed, description)."""
     return list(_core.parameters())
+
+
+#: Exit status of a run stopped by SIGTERM (128 + 15, what a shell reports for a process that
+#: SIGTERM killed).
+SIGTERM_EXIT_STATUS = 128 + signal.SIGTERM
+
+
+def _raise_system_exit(signum: int, frame: object) -> None:
+    raise SystemExit(SIGTERM_EXIT_STATUS)
+
+
+@contextlib.contextmanager
+def _sigterm_stops_cleanly() -> Iterator[None]:
+    """While a run goes on, SIGTERM raises SystemExit(143) in the main thread instead of killing
+    the process: the engine sees it within about a second (as it sees Ctrl-C), stops, finishes the
+    file (``complete = 0``) and the SystemExit goes on. Only where SIGTERM has its default action
+    and only in the main thread (Python's signal handlers live there); a handler of the caller's
+    own is left alone."""
+    install = (
+        threading.current_thread() is threading.main_thread()
+        and signal.getsignal(signal.SIGTERM) == signal.SIG_DFL
+    )
+    if install:
+        signal.signal(signal.SIGTERM, _raise_system_exit)
+    try:
+        yield
+    finally:
+        if install:
+            signal.signal(signal.SIGTERM, signal.SIG_DFL)
 
 
 def _print_progress(p: Mapping[str, float]) -> None:
@@ -92,7 +130,8 @@ def simulate(
         A callable receiving ``{time, end_time, step, steps_per_second, eta_seconds, n_fluid}``
         about once a second, or True to print progress on stderr. The GIL is released while
         the engine steps; Ctrl-C stops the run cleanly (the file is kept, ``complete`` False)
-        and raises KeyboardInterrupt.
+        and raises KeyboardInterrupt; SIGTERM does the same and raises SystemExit(143) (in the
+        main thread, when SIGTERM has its default action).
 
     Raises
     ------
@@ -115,14 +154,15 @@ def simulate(
         out.parent.mkdir(parents=True, exist_ok=True)
     callback = _print_progress if progress is True else (progress or None)
     t0 = time.perf_counter()
-    result = _core.run(
-        src,
-        output=str(out),
-        overwrite=overwrite,
-        threads=threads or 0,
-        end_time=end_time or 0.0,
-        progress=callback,
-    )
+    with _sigterm_stops_cleanly():
+        result = _core.run(
+            src,
+            output=str(out),
+            overwrite=overwrite,
+            threads=threads or 0,
+            end_time=end_time or 0.0,
+            progress=callback,
+        )
     if progress is True:
         sys.stderr.write(f"\n  {result['status']} in {time.perf_counter() - t0:.1f} s\n")
     return Run(result["output"] or out)

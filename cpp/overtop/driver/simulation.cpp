@@ -35,6 +35,31 @@ std::string fmt(double v) {
   return s.str();
 }
 
+/// Refuses fluid on the solid side of a wall, before any particle is made: points that a nearer
+/// segment let into a wall's particle layers (a thin wall crossing the fluid, a wall walked the
+/// wrong way), and polygons that reach through a wall (the fill would cut the fluid off there).
+void check_fluid_side(const Case& c, const geometry::FluidPoints& fluid, int layers) {
+  const auto where = [](const Vec2& p) { return "(" + fmt(p.x()) + ", " + fmt(p.y()) + ")"; };
+  const auto behind = geometry::fluid_behind_walls(fluid.pos, c.walls, c.dp, layers);
+  if (!behind.empty()) {
+    const auto& b = behind.front();
+    throw CaseError(
+        "fluid.region[" + std::to_string(fluid.region[b.point]) + "]",
+        std::to_string(behind.size()) + " fluid particle(s) would lie behind wall[" +
+            std::to_string(b.wall) + "] (on its solid side, within its boundary layers), e.g. at " +
+            where(fluid.pos[b.point]) +
+            ": the wall crosses the fluid or is walked the wrong way (fluid on the LEFT when "
+            "walking its points)");
+  }
+  const auto through = geometry::polygon_points_through_walls(c, c.dp, layers);
+  if (!through.empty())
+    throw CaseError("fluid.region[" + std::to_string(through.front().region) + "].polygon",
+                    "the polygon reaches through a wall to its far (solid) side, e.g. at " +
+                        where(through.front().point) +
+                        ", where no fluid is placed: keep the polygon on the fluid side of the "
+                        "walls (the LEFT when walking their points)");
+}
+
 }  // namespace
 
 SimulationError::SimulationError(const std::string& cause, double time, long long step,
@@ -143,9 +168,10 @@ void Simulation::build_scene() {
                  next_id++);
   }
 
-  // Wall particles along the true geometry.
-  const auto walls = geometry::lay_walls(
-      c.walls, dp, nm.boundary == BoundaryType::MonaghanKos ? 1 : nm.boundary_layers);
+  // Wall particles along the true geometry; no fluid behind them.
+  const int layers = nm.boundary == BoundaryType::MonaghanKos ? 1 : nm.boundary_layers;
+  check_fluid_side(c, fluid, layers);
+  const auto walls = geometry::lay_walls(c.walls, dp, layers);
   rest_x_.assign(fluid.pos.size() + walls.pos.size(), 0.0);
   for (std::size_t k = 0; k < walls.pos.size(); ++k) {
     const bool moving = c.walls[walls.wall[k]].motion != MotionType::None;
@@ -435,13 +461,30 @@ void write_snapshot(Hdf5Writer& out, const Particles& P, double t) {
 }  // namespace
 
 RunResult Simulation::run(const RunOptions& options) {
+  if (options.output.empty()) return run_with(options, nullptr);
+  Hdf5Writer out(options.output, options.overwrite);
+  try {
+    return run_with(options, &out);
+  } catch (const OutputError& e) {
+    // A write that failed (no room on the disk, ...): the writer finishes the file as the last
+    // good write left it, with the reason in `status` when there is room for it.
+    std::string kept;
+    try {
+      out.finish(false, std::string("failed: output error: ") + e.what());
+      kept = "; " + out.path() + " keeps everything written before (complete = 0)";
+    } catch (const OutputError& again) {
+      kept = std::string("; ") + again.what();
+    }
+    throw OutputError(e.what() + kept);
+  }
+}
+
+RunResult Simulation::run_with(const RunOptions& options, Hdf5Writer* out) {
   using clock = std::chrono::steady_clock;
   const auto wall0 = clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - wall0).count(); };
   RunResult result;
-  std::unique_ptr<Hdf5Writer> out;
-  if (!options.output.empty()) {
-    out = std::make_unique<Hdf5Writer>(options.output, options.overwrite);
+  if (out) {
     out->set_attribute("case_name", case_.name);
     out->set_attribute("case_text", case_.source_text);
     out->set_attribute("code_version", std::string("overtop ") + OVERTOP_VERSION);

@@ -85,6 +85,8 @@ struct Series {
   std::vector<std::vector<double>> rows;
 };
 
+class Hdf5Writer;
+
 class Simulation {
  public:
   explicit Simulation(Case c);
@@ -108,6 +110,7 @@ class Simulation {
   std::string physics_description() const;
 
  private:
+  RunResult run_with(const RunOptions& options, Hdf5Writer* out);  // out: null for no file
   void build_scene();
   void sort_and_bin();
   InteractionStats evaluate();

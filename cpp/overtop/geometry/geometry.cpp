@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 #include <unordered_set>
+#include <utility>
 
 namespace overtop::geometry {
 
@@ -36,6 +38,17 @@ std::vector<char> thin_points(const std::vector<Vec2>& pts, double min_dist) {
   }
   return keep;
 }
+
+/// A lattice point (column i, row j) as a set key: the pair itself, so no two points share a key
+/// however many rows and columns a region spans (an index i * 1000003 + j collided beyond 1e6
+/// rows, and dropped particles).
+struct LatticeHash {
+  std::size_t operator()(const std::pair<long long, long long>& k) const {
+    const auto a = static_cast<unsigned long long>(k.first);
+    const auto b = static_cast<unsigned long long>(k.second);
+    return std::hash<unsigned long long>{}(a * 0x9E3779B97F4A7C15ULL ^ b);
+  }
+};
 
 }  // namespace
 
@@ -142,9 +155,10 @@ bool in_fluid_side(const Vec2& p, const std::vector<WallSpec>& walls, double cle
 FluidPoints fill_fluid(const Case& c, double dp,
                        const std::function<double(double)>& surface_offset) {
   FluidPoints out;
-  std::unordered_set<long long> taken;
+  std::unordered_set<std::pair<long long, long long>, LatticeHash> taken;
   const double clearance = 0.5 * dp;
-  for (const auto& r : c.fluid) {
+  for (std::size_t region = 0; region < c.fluid.size(); ++region) {
+    const FluidRegionSpec& r = c.fluid[region];
     double x0, x1, y0, y1;
     if (r.kind == FluidRegionSpec::Kind::Level) {
       x0 = r.x_min, x1 = r.x_max, y0 = c.y_min, y1 = r.level;
@@ -165,10 +179,11 @@ FluidPoints fill_fluid(const Case& c, double dp,
     auto inside_domain = [&](const Vec2& p) {
       return p.x() >= c.x_min && p.x() <= c.x_max && p.y() >= c.y_min && p.y() <= c.y_max;
     };
-    auto add = [&](const Vec2& p, long long key, double surface) {
-      if (!taken.insert(key).second) return;
+    auto add = [&](const Vec2& p, long long i, long long j, double surface) {
+      if (!taken.emplace(i, j).second) return;
       out.pos.push_back(p);
       out.surface.push_back(surface);
+      out.region.push_back(static_cast<int>(region));
     };
     double carry = 0.0;  // rows owed to the next column (Level regions)
     for (long long i = i0; i <= i1; ++i) {
@@ -178,7 +193,7 @@ FluidPoints fill_fluid(const Case& c, double dp,
           const Vec2 p(px, (static_cast<double>(j) + 0.5) * dp);
           if (point_in_polygon(p, r.polygon) && inside_domain(p) &&
               in_fluid_side(p, c.walls, clearance))
-            add(p, i * 1000003LL + j, y1);
+            add(p, i, j, y1);
         }
         continue;
       }
@@ -203,10 +218,115 @@ FluidPoints fill_fluid(const Case& c, double dp,
       const double spacing = n > 1.0 ? (top - y_low) / (n - 0.5) : dp;
       for (int k = 0; k < static_cast<int>(n); ++k) {
         const Vec2 p(px, y_low + k * spacing);
-        if (inside_domain(p) && in_fluid_side(p, c.walls, clearance))
-          add(p, i * 1000003LL + j + k, top);
+        if (inside_domain(p) && in_fluid_side(p, c.walls, clearance)) add(p, i, j + k, top);
       }
     }
+  }
+  return out;
+}
+
+namespace {
+
+/// Signed depth of p behind segment a -> b (> 0 on the solid, right side) when its foot lies
+/// strictly inside the segment; NaN otherwise.
+double depth_behind(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = (p - a).dot(ab) / len2;
+  if (!(t > 1e-9 && t < 1.0 - 1e-9)) return std::numeric_limits<double>::quiet_NaN();
+  return -side(p, a, b) / std::sqrt(len2);
+}
+
+}  // namespace
+
+std::vector<BehindWall> fluid_behind_walls(const std::vector<Vec2>& fluid,
+                                           const std::vector<WallSpec>& walls, double dp,
+                                           int default_layers) {
+  std::vector<BehindWall> out;
+  if (fluid.empty()) return out;
+  // Hash grid of the fluid points, cells dp wide.
+  auto key = [](long long i, long long j) {
+    return static_cast<unsigned long long>(i) * 0x9E3779B97F4A7C15ULL ^
+           static_cast<unsigned long long>(j);
+  };
+  const double inv = 1.0 / dp;
+  std::unordered_multimap<unsigned long long, std::size_t> grid;
+  grid.reserve(fluid.size());
+  for (std::size_t k = 0; k < fluid.size(); ++k)
+    grid.emplace(key(static_cast<long long>(std::floor(fluid[k].x() * inv)),
+                     static_cast<long long>(std::floor(fluid[k].y() * inv))),
+                 k);
+  std::vector<char> flagged(fluid.size(), 0);
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    const auto& pts = walls[w].points;
+    const int layers = walls[w].layers > 0 ? walls[w].layers : default_layers;
+    const double reach = (layers + 1) * dp;
+    const long long r = static_cast<long long>(std::ceil(reach * inv)) + 1;
+    for (std::size_t s = 0; s + 1 < pts.size(); ++s) {
+      const Vec2 a = pts[s], b = pts[s + 1];
+      const double len = (b - a).norm();
+      // Walk the segment in steps of a cell and look at the cells within reach of each step.
+      const long long steps = std::max(1LL, static_cast<long long>(std::ceil(len * inv)));
+      long long last_ci = std::numeric_limits<long long>::min(), last_cj = last_ci;
+      for (long long k = 0; k <= steps; ++k) {
+        const Vec2 q = a + (b - a) * (static_cast<double>(k) / static_cast<double>(steps));
+        const long long ci = static_cast<long long>(std::floor(q.x() * inv));
+        const long long cj = static_cast<long long>(std::floor(q.y() * inv));
+        if (ci == last_ci && cj == last_cj) continue;
+        last_ci = ci, last_cj = cj;
+        for (long long di = -r; di <= r; ++di)
+          for (long long dj = -r; dj <= r; ++dj) {
+            auto range = grid.equal_range(key(ci + di, cj + dj));
+            for (auto it = range.first; it != range.second; ++it) {
+              const std::size_t f = it->second;
+              if (flagged[f]) continue;
+              const double depth = depth_behind(fluid[f], a, b);
+              if (depth > 0.0 && depth < reach) {
+                flagged[f] = 1;
+                out.push_back({f, static_cast<int>(w)});
+              }
+            }
+          }
+      }
+    }
+  }
+  std::sort(out.begin(), out.end(),
+            [](const BehindWall& x, const BehindWall& y) { return x.point < y.point; });
+  return out;
+}
+
+std::vector<OutsideFluid> polygon_points_through_walls(const Case& c, double dp,
+                                                       int default_layers) {
+  std::vector<OutsideFluid> out;
+  for (std::size_t region = 0; region < c.fluid.size(); ++region) {
+    const FluidRegionSpec& r = c.fluid[region];
+    if (r.kind != FluidRegionSpec::Kind::Polygon) continue;
+    double x0 = r.polygon[0].x(), x1 = x0, y0 = r.polygon[0].y(), y1 = y0;
+    for (const auto& q : r.polygon) {
+      x0 = std::min(x0, q.x()), x1 = std::max(x1, q.x());
+      y0 = std::min(y0, q.y()), y1 = std::max(y1, q.y());
+    }
+    for (long long i = static_cast<long long>(std::floor(x0 / dp - 0.5));
+         i <= static_cast<long long>(std::ceil(x1 / dp - 0.5)); ++i)
+      for (long long j = static_cast<long long>(std::floor(y0 / dp - 0.5));
+           j <= static_cast<long long>(std::ceil(y1 / dp - 0.5)); ++j) {
+        const Vec2 p((static_cast<double>(i) + 0.5) * dp, (static_cast<double>(j) + 0.5) * dp);
+        if (p.x() < c.x_min || p.x() > c.x_max || p.y() < c.y_min || p.y() > c.y_max ||
+            !point_in_polygon(p, r.polygon) || in_fluid_side(p, c.walls, 0.0))
+          continue;
+        // On the solid side of its nearest segment: through the wall when beyond its layers.
+        double best = std::numeric_limits<double>::infinity();
+        int layers = default_layers;
+        for (const auto& w : c.walls)
+          for (std::size_t s = 0; s + 1 < w.points.size(); ++s) {
+            const double d = distance_to_segment(p, w.points[s], w.points[s + 1]);
+            if (d < best) best = d, layers = w.layers > 0 ? w.layers : default_layers;
+          }
+        if (best > (layers + 1) * dp) {
+          out.push_back({static_cast<int>(region), p});
+          break;  // one point per column is enough to say so
+        }
+      }
   }
   return out;
 }

@@ -33,6 +33,7 @@ bool in_fluid_side(const Vec2& p, const std::vector<WallSpec>& walls, double cle
 struct FluidPoints {
   std::vector<Vec2> pos;
   std::vector<double> surface;  // y of the free surface above each point (m), for hydrostatics
+  std::vector<int> region;      // index of the region in Case::fluid that placed the point
 };
 
 /// Fills the fluid regions on the lattice x = (i + 1/2) dp, y = (j + 1/2) dp. `surface_offset`
@@ -42,6 +43,32 @@ struct FluidPoints {
 /// wave and a whole number of rows over the depth, the columns are the plain lattice.
 FluidPoints fill_fluid(const Case& c, double dp,
                        const std::function<double(double)>& surface_offset);
+
+/// A fluid point behind a wall: on the solid (right) side of one of its segments, with its foot
+/// inside the segment, closer to the segment than the wall's particle layers and one spacing
+/// more (it sits in the wall's particles or against their back).
+struct BehindWall {
+  std::size_t point;  // index into the fluid points
+  int wall;           // index in Case::walls
+};
+
+/// Every fluid point behind a wall (`default_layers` for a wall without its own `layers`). The
+/// fill keeps only points on the fluid side of their nearest segment, so these are points that a
+/// nearer segment let in: a thin wall crossing the fluid, or a wall walked the wrong way round
+/// next to another. O(fluid points near each segment), with a hash grid of the points.
+std::vector<BehindWall> fluid_behind_walls(const std::vector<Vec2>& fluid,
+                                           const std::vector<WallSpec>& walls, double dp,
+                                           int default_layers);
+
+/// Lattice points of Polygon regions that the fill dropped because they lie on the solid side of
+/// a wall beyond its particle layers and one spacing (the polygon reaches through the wall into
+/// what its orientation calls solid): for each, the region and the point.
+struct OutsideFluid {
+  int region;
+  Vec2 point;
+};
+std::vector<OutsideFluid> polygon_points_through_walls(const Case& c, double dp,
+                                                       int default_layers);
 
 /// Elevation (m) of the highest wall segment below y_top at abscissa x; NaN if none.
 double bed_elevation(const std::vector<WallSpec>& walls, double x, double y_top);

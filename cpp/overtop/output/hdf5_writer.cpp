@@ -1,10 +1,13 @@
 #include "overtop/output/hdf5_writer.hpp"
 
+#include <fcntl.h>  // open(), posix_fallocate()
 #include <hdf5.h>
-#include <unistd.h>  // access()
+#include <unistd.h>  // access(), close(), truncate()
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <numeric>
 #include <utility>
@@ -19,6 +22,11 @@ namespace fs = std::filesystem;
 constexpr long long kFormatVersion = 1;
 constexpr std::size_t kSeriesChunkValues = 2048;  // 16 KiB chunks for the series datasets
 constexpr std::size_t kSeriesBufferCap = std::size_t{8} << 20;  // values (64 MiB) buffered at most
+// Disk space is reserved (posix_fallocate) beyond the file's end before every call that writes:
+// the call's estimated need plus this much, kept for the finish (attributes, close). A call whose
+// reservation fails throws before it touches the file, which stays as its last flush left it.
+constexpr std::uint64_t kStandingReserve = 64 * 1024;
+constexpr std::uint64_t kCallMetadata = 16 * 1024;  // per call: object headers, heaps, B-trees
 
 /// Owns one HDF5 identifier (file, group, dataset, dataspace, datatype, property list, attribute)
 /// and closes it with the matching H5?close.
@@ -167,7 +175,9 @@ class Hdf5Writer::Impl {
 
   // Failure helpers: every message names the file being written.
   [[noreturn]] void fail(const std::string& what) const {
-    throw OutputError(what + " in " + current_path() + ": " + hdf5_reason());
+    const std::string message = what + " in " + current_path() + ": " + hdf5_reason();
+    if (file_.valid() && !broken_) broken_ = true, failure_ = message;
+    throw OutputError(message);
   }
   hid_t checked(hid_t id, const std::string& what) const {
     if (id < 0) fail(what);
@@ -183,7 +193,18 @@ class Hdf5Writer::Impl {
     if (finished_) {
       throw OutputError(std::string(call) + ": output file already finished: " + path_);
     }
+    if (broken_) {
+      throw OutputError(std::string(call) + ": output file " + partial_ +
+                        " is not written to after a failed write (" + failure_ + ")");
+    }
   }
+  /// Reserves `bytes` (+ kStandingReserve) of disk beyond the file's end for `what`, or throws
+  /// before anything is written. A file system without fallocate (emulated by glibc) or a writer
+  /// without its descriptor reserves nothing and is not refused.
+  void reserve(std::uint64_t bytes, const std::string& what) const;
+  /// After a successful flush: keeps kStandingReserve beyond the end (best effort).
+  void keep_standing_reserve() const;
+  std::uint64_t file_end() const;  // HDF5's end of allocation, bytes
 
   // Building blocks.
   Handle string_type() const;
@@ -200,6 +221,18 @@ class Hdf5Writer::Impl {
                      const std::string& unit, const std::string& description) const;
   void ensure_vertex_index(std::size_t n);
   void write_series_buffers();
+  /// What the buffered series rows need on disk: the new chunks they reach, and their index.
+  std::uint64_t series_buffer_bytes() const {
+    if (buffered_rows_ == 0) return 0;
+    std::uint64_t bytes = 0;
+    for (const Series& c : series_) {
+      const std::uint64_t rows = std::max<hsize_t>(1, kSeriesChunkValues / c.width);
+      const std::uint64_t chunks =
+          (series_rows_ + buffered_rows_ + rows - 1) / rows - (series_rows_ + rows - 1) / rows;
+      bytes += chunks * (rows * c.width * sizeof(double) + 1024);
+    }
+    return bytes;
+  }
   void flush_file() const;
   void check_attribute_name(const std::string& name) const;
   bool link_exists(const std::string& path) const;
@@ -216,6 +249,10 @@ class Hdf5Writer::Impl {
   std::size_t vertex_index_length_ = 0;
   bool finished_ = false;
   bool renamed_ = false;  // .partial renamed to the final name
+  int reserve_fd_ = -1;   // the .partial file, for posix_fallocate
+  // A write failed inside HDF5 (despite the reservation): the file may be damaged. Set by fail().
+  mutable bool broken_ = false;
+  mutable std::string failure_;
 };
 
 Hdf5Writer::Impl::Impl(std::string path, bool overwrite)
@@ -254,6 +291,7 @@ Hdf5Writer::Impl::Impl(std::string path, bool overwrite)
   hid_t file = H5Fcreate(partial_.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, fapl.get());
   if (file < 0) throw OutputError("cannot create output file " + partial_ + ": " + hdf5_reason());
   file_ = Handle(file, H5Fclose);
+  reserve_fd_ = ::open(partial_.c_str(), O_WRONLY | O_CLOEXEC);
   series_group_ = make(H5Gcreate2(file_.get(), "series", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                        H5Gclose, "cannot create group /series");
   snapshots_group_ =
@@ -319,6 +357,34 @@ void Hdf5Writer::Impl::write_dataset(hid_t parent, const std::string& name, cons
 
 void Hdf5Writer::Impl::flush_file() const {
   checked_status(H5Fflush(file_.get(), H5F_SCOPE_LOCAL), "cannot flush");
+  keep_standing_reserve();
+}
+
+std::uint64_t Hdf5Writer::Impl::file_end() const {
+  hsize_t size = 0;
+  if (H5Fget_filesize(file_.get(), &size) < 0) {
+    H5Eclear2(H5E_DEFAULT);
+    return 0;
+  }
+  return size;
+}
+
+void Hdf5Writer::Impl::reserve(std::uint64_t bytes, const std::string& what) const {
+  if (reserve_fd_ < 0) return;
+  const std::uint64_t end = file_end();
+  const int err = ::posix_fallocate(reserve_fd_, static_cast<off_t>(end),
+                                    static_cast<off_t>(bytes + kStandingReserve));
+  if (err == 0 || err == EOPNOTSUPP || err == EINVAL) return;
+  char size[32];
+  std::snprintf(size, sizeof size, "%.3g MB", static_cast<double>(bytes) / 1e6);
+  throw OutputError("no room on the disk for " + what + " in " + partial_ + " (about " + size +
+                    " more): " + std::strerror(err));
+}
+
+void Hdf5Writer::Impl::keep_standing_reserve() const {
+  if (reserve_fd_ >= 0)
+    (void)::posix_fallocate(reserve_fd_, static_cast<off_t>(file_end()),
+                            static_cast<off_t>(kStandingReserve));
 }
 
 void Hdf5Writer::Impl::check_attribute_name(const std::string& name) const {
@@ -335,6 +401,7 @@ void Hdf5Writer::Impl::check_attribute_name(const std::string& name) const {
 void Hdf5Writer::Impl::set_attribute(const std::string& name, const std::string& value) {
   require_open("set_attribute");
   check_attribute_name(name);
+  reserve(value.size() + kCallMetadata, "attribute '" + name + "'");
   QuietHdf5Errors quiet;
   write_string_attribute(file_.get(), name, value);
   flush_file();
@@ -344,6 +411,7 @@ void Hdf5Writer::Impl::set_attribute(const std::string& name, double value,
                                      const std::string& unit) {
   require_open("set_attribute");
   check_attribute_name(name);
+  reserve(kCallMetadata, "attribute '" + name + "'");
   QuietHdf5Errors quiet;
   write_scalar_attribute(file_.get(), name, value);
   write_string_attribute(file_.get(), name + "_unit", unit);
@@ -353,6 +421,7 @@ void Hdf5Writer::Impl::set_attribute(const std::string& name, double value,
 void Hdf5Writer::Impl::set_attribute(const std::string& name, long long value) {
   require_open("set_attribute");
   check_attribute_name(name);
+  reserve(kCallMetadata, "attribute '" + name + "'");
   QuietHdf5Errors quiet;
   write_scalar_attribute(file_.get(), name, value);
   flush_file();
@@ -379,6 +448,8 @@ void Hdf5Writer::Impl::define_series(const std::vector<SeriesColumn>& columns) {
     }
   }
 
+  reserve(columns.size() * (kSeriesChunkValues * sizeof(double) + 4096) + kCallMetadata,
+          "the series");
   QuietHdf5Errors quiet;
   for (const SeriesColumn& c : columns) {
     const std::string what = "cannot create dataset /series/" + c.name;
@@ -466,9 +537,14 @@ void Hdf5Writer::Impl::write_snapshot(const SnapshotView& s) {
     throw OutputError("write_snapshot: a field of the snapshot at t = " + std::to_string(s.time) +
                       " s has no data (null pointer)");
   }
-  QuietHdf5Errors quiet;
   char name[32];
   std::snprintf(name, sizeof name, "%06zu", xdmf_file_.snapshots().size());
+  // x, y float64; u, v, rho, p float32; type int8; id int32; the vertex index int32 if it grows
+  const std::uint64_t raw = 37 * static_cast<std::uint64_t>(s.n) +
+                            (s.n > vertex_index_length_ ? 4 * static_cast<std::uint64_t>(s.n) : 0);
+  reserve(raw + series_buffer_bytes() + 2 * kCallMetadata,
+          std::string("snapshot /snapshots/") + name);
+  QuietHdf5Errors quiet;
   const std::string what = std::string("cannot write snapshot /snapshots/") + name;
   Handle group =
       make(H5Gcreate2(snapshots_group_.get(), name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
@@ -506,6 +582,7 @@ void Hdf5Writer::Impl::write_array(const std::string& path, const std::vector<do
                         r.substr(0, r.size() - 1));
     }
   }
+  reserve(data.size() * sizeof(double) + kCallMetadata, path);
   QuietHdf5Errors quiet;
   const std::string what = "cannot write " + path;
   // Replace an existing dataset (its space is not reclaimed); refuse to replace a group.
@@ -534,6 +611,7 @@ bool Hdf5Writer::Impl::link_exists(const std::string& path) const {
 
 void Hdf5Writer::Impl::flush() {
   require_open("flush");
+  reserve(series_buffer_bytes() + kCallMetadata, "the series");
   QuietHdf5Errors quiet;
   write_series_buffers();
   flush_file();
@@ -543,12 +621,20 @@ void Hdf5Writer::Impl::finish(bool complete, const std::string& status) {
   if (finished_) return;
   QuietHdf5Errors quiet;
   std::string error;
-  try {
-    write_series_buffers();
-    write_scalar_attribute(file_.get(), "complete", complete ? 1LL : 0LL);
-    write_string_attribute(file_.get(), "status", status);
-  } catch (const OutputError& e) {
-    error = e.what();
+  std::uint64_t end = 0;  // HDF5's end of allocation once everything is written
+  if (!broken_) {
+    try {
+      // The standing reserve is there for this; if even it is gone, nothing more is written and
+      // the file stays as the last flush left it (complete = 0, status "running").
+      reserve(series_buffer_bytes() + status.size() + kCallMetadata, "the final attributes");
+      write_series_buffers();
+      write_scalar_attribute(file_.get(), "complete", complete ? 1LL : 0LL);
+      write_string_attribute(file_.get(), "status", status);
+      checked_status(H5Fflush(file_.get(), H5F_SCOPE_LOCAL), "cannot flush");
+      end = file_end();
+    } catch (const OutputError& e) {
+      error = e.what();
+    }
   }
   // Close everything, whatever happened above, then the file itself (which writes the rest).
   series_.clear();
@@ -558,6 +644,18 @@ void Hdf5Writer::Impl::finish(bool complete, const std::string& status) {
     error = "cannot close output file " + partial_ + ": " + hdf5_reason();
   }
   finished_ = true;
+  if (reserve_fd_ >= 0) {
+    // Give back the reserve beyond HDF5's end (the close may have truncated it already).
+    if (end > 0 && !broken_) (void)::ftruncate(reserve_fd_, static_cast<off_t>(end));
+    ::close(reserve_fd_);
+    reserve_fd_ = -1;
+  }
+  if (broken_) {
+    // A write failed half-way: the file may be damaged. It keeps the .partial name, so that it is
+    // never taken for a finished file.
+    throw OutputError("the output file stays as " + partial_ +
+                      " and may not be readable (a write failed half-way)");
+  }
   std::error_code ec;
   fs::rename(partial_, path_, ec);
   if (ec) {
