@@ -190,6 +190,86 @@ def test_a_sigterm_handler_of_the_caller_is_left_alone(tmp_path: Path) -> None:
     assert signal.getsignal(signal.SIGTERM) == previous and not seen
 
 
+# ---- restart ----------------------------------------------------------------------------------
+
+
+def _dam(end_time: float = 0.1) -> dict[str, Any]:
+    """A 0.1 m water column collapsing in a 0.3 m tank, gauges and an overtopping section."""
+    return {
+        "case": {"name": "dam"},
+        "fluid": {"region": [{"polygon": [[0.0, 0.0], [0.1, 0.0], [0.1, 0.1], [0.0, 0.1]]}]},
+        "resolution": {"dp": 0.005},
+        "domain": {"x": [-0.05, 0.35], "y": [-0.05, 0.25]},
+        "wall": [{"points": [[0.0, 0.2], [0.0, 0.0], [0.3, 0.0], [0.3, 0.2]]}],
+        "measure": {"gauges": [0.05, 0.2], "overtopping": {"x": 0.2}},
+        "run": {"end_time": end_time, "output_interval": 0.01, "threads": 1},
+    }
+
+
+def _same_runs(a: Path, b: Path) -> None:
+    """Every series and every snapshot array of b equals a's, bit for bit."""
+    with h5py.File(a, "r") as fa, h5py.File(b, "r") as fb:
+        assert sorted(fa["series"]) == sorted(fb["series"])
+        for k in fa["series"]:
+            np.testing.assert_array_equal(fa["series"][k][()], fb["series"][k][()], err_msg=k)
+        assert sorted(fa["snapshots"]) == sorted(fb["snapshots"])
+        for name in fa["snapshots"]:
+            ga, gb = fa["snapshots"][name], fb["snapshots"][name]
+            assert ga.attrs["time"] == gb.attrs["time"]
+            for field in ("x", "y", "u", "v", "rho", "p", "type", "id"):
+                np.testing.assert_array_equal(ga[field][()], gb[field][()], err_msg=name + field)
+
+
+def test_restart_continues_bit_for_bit(tmp_path: Path) -> None:
+    """0.05 s, then a restart to 0.1 s, is the 0.1 s run: every series and snapshot identical
+    (symplectic, same threads), the new file holding the first part too."""
+    full = overtop.simulate(_dam(0.1), output=tmp_path / "full.h5")
+    first = overtop.simulate(_dam(0.1), output=tmp_path / "first.h5", end_time=0.05)
+    assert first.complete
+    second = overtop.simulate(_dam(0.1), output=tmp_path / "second.h5", restart=first.path)
+    assert second.complete and full.complete
+    _same_runs(tmp_path / "full.h5", tmp_path / "second.h5")
+    with h5py.File(tmp_path / "second.h5", "r") as f:
+        assert f.attrs["restarted_from"] == str(first.path)
+        assert f.attrs["restart_time"] == pytest.approx(0.05, abs=1e-3)
+
+
+def test_restart_of_a_killed_cli_run_from_its_partial_file(tmp_path: Path) -> None:
+    """SIGKILL leaves RUN.h5.partial; overtop-run --restart continues it from its last snapshot
+    and gives what the uninterrupted run gives."""
+    case = _write_case(tmp_path, _tank(end_time=5.0, output_interval=0.05))
+    partial = tmp_path / "killed.h5.partial"
+    proc = subprocess.Popen([_exe(), str(case), "-o", str(tmp_path / "killed.h5"), "-q"])
+    try:
+        deadline = time.monotonic() + 60
+        while _snapshot_count(partial) < 2:
+            assert proc.poll() is None and time.monotonic() < deadline
+            time.sleep(0.05)
+    finally:
+        proc.kill()
+        proc.wait()
+    assert partial.exists() and not (tmp_path / "killed.h5").exists()
+    end = "0.3"
+    p = _cli(case, "-o", tmp_path / "restarted.h5", "-q", "--restart", partial, "--end-time", end)
+    assert p.returncode == 0, p.stderr
+    p = _cli(case, "-o", tmp_path / "straight.h5", "-q", "--end-time", end)
+    assert p.returncode == 0, p.stderr
+    _same_runs(tmp_path / "straight.h5", tmp_path / "restarted.h5")
+
+
+def test_restart_refuses_another_case_or_the_same_file(tmp_path: Path) -> None:
+    first = overtop.simulate(_dam(0.02), output=tmp_path / "first.h5")
+    other = _dam(0.04)
+    other["resolution"]["dp"] = 0.004
+    with pytest.raises(overtop.CaseError, match=r"differs from the case.*\[resolution\]"):
+        overtop.simulate(other, output=tmp_path / "x.h5", restart=first.path)
+    with pytest.raises(overtop.CaseError, match="already reached"):
+        overtop.simulate(_dam(0.02), output=tmp_path / "y.h5", restart=first.path)
+    with pytest.raises(overtop.OutputError, match="another file"):
+        overtop.simulate(_dam(0.04), output=first.path, overwrite=True, restart=first.path)
+    assert not list(tmp_path.glob("[xy].h5*"))
+
+
 # ---- unstable runs --------------------------------------------------------------------------
 
 UNSTABLE = {

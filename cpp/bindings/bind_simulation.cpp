@@ -79,7 +79,7 @@ void add_simulation_bindings(py::module_& m) {
   m.def(
       "run",
       [](const py::object& spec, const std::string& output, bool overwrite, int threads,
-         double end_time, const py::object& progress) {
+         double end_time, const py::object& progress, const std::string& restart) {
         Case c = case_from(spec);
         if (threads > 0) c.run.threads = threads;
         if (end_time > 0.0) c.run.end_time = end_time;
@@ -89,6 +89,7 @@ void add_simulation_bindings(py::module_& m) {
         opt.output = output;
         opt.overwrite = overwrite;
         opt.stop = &stop;
+        opt.restart = restart;
         // Called from the stepping thread about once a second: take the GIL, let Python see
         // Ctrl-C, and stop cleanly if the callback raises.
         opt.progress = [&](const Progress& p) {
@@ -130,7 +131,7 @@ void add_simulation_bindings(py::module_& m) {
         return out;
       },
       py::arg("case"), py::arg("output") = "", py::arg("overwrite") = false, py::arg("threads") = 0,
-      py::arg("end_time") = 0.0, py::arg("progress") = py::none(),
+      py::arg("end_time") = 0.0, py::arg("progress") = py::none(), py::arg("restart") = "",
       "Runs a case (TOML text or dict) with the GIL released; returns status and series.");
 }
 

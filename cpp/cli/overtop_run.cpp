@@ -1,6 +1,7 @@
 // overtop-run: the compiled command-line program (no Python needed).
 //
 //   overtop-run case.toml [--output RUN.h5] [--overwrite] [--threads N] [--end-time T] [--quiet]
+//                         [--restart OLD.h5]
 #include <atomic>
 #include <cmath>
 #include <csignal>
@@ -95,6 +96,9 @@ options:
       --overwrite     replace an existing output file
   -t, --threads N     OpenMP threads (default: the case's run.threads, else all cores)
       --end-time T    override run.end_time (s)
+      --restart OLD   continue the run in OLD (a finished, interrupted or killed run of this
+                      case: RUN.h5 or RUN.h5.partial) from its last snapshot to the end time,
+                      into a new output file that starts with what OLD held up to there
   -q, --quiet         no progress on stderr
   -h, --help          this help
       --version       print the version
@@ -115,7 +119,7 @@ int fail(const std::string& msg) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string case_path, output;
+  std::string case_path, output, restart;
   bool overwrite = false, quiet = false;
   int threads = -1;
   double end_time = -1.0;
@@ -134,6 +138,8 @@ int main(int argc, char** argv) {
         return 0;
       } else if (a == "-o" || a == "--output") {
         output = value("--output");
+      } else if (a == "--restart") {
+        restart = value("--restart");
       } else if (a == "--overwrite") {
         overwrite = true;
       } else if (a == "-q" || a == "--quiet") {
@@ -176,6 +182,13 @@ int main(int argc, char** argv) {
       std::filesystem::create_directories("runs");
       output = "runs/" + c.name + ".h5";
     }
+    if (!restart.empty()) {
+      std::error_code ec;
+      if (std::filesystem::equivalent(restart, output, ec) ||
+          std::filesystem::equivalent(restart, output + ".partial", ec))
+        return fail("--restart: the output " + output +
+                    " must be another file than the run restarted from (give -o)");
+    }
     overtop::Simulation sim(c);
     check_disk_space(sim, output, overwrite);
     if (!quiet)
@@ -189,6 +202,7 @@ int main(int argc, char** argv) {
     opt.output = output;
     opt.overwrite = overwrite;
     opt.stop = &g_stop;
+    opt.restart = restart;
     if (!quiet)
       opt.progress = [](const overtop::Progress& p) {
         std::fprintf(stderr, "\r  t = %8.4f / %.4f s  step %lld  %7.1f steps/s  ETA %6.0f s ",

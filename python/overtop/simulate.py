@@ -111,6 +111,7 @@ def simulate(
     threads: int | None = None,
     end_time: float | None = None,
     progress: ProgressFn | bool | None = None,
+    restart: str | os.PathLike[str] | None = None,
 ) -> Run:
     """Runs a case and returns its results.
 
@@ -132,6 +133,12 @@ def simulate(
         the engine steps; Ctrl-C stops the run cleanly (the file is kept, ``complete`` False)
         and raises KeyboardInterrupt; SIGTERM does the same and raises SystemExit(143) (in the
         main thread, when SIGTERM has its default action).
+    restart
+        A previous run of the same case (``RUN.h5``, or the ``RUN.h5.partial`` of a killed
+        run): continue from its last snapshot to the end time (give a later ``end_time`` to
+        extend a finished run). The new ``output`` (another file) starts with the snapshots
+        and series the old one held up to there. Only ``run.end_time`` and ``run.threads``
+        may differ from the old run's case (CaseError otherwise).
 
     Raises
     ------
@@ -152,6 +159,14 @@ def simulate(
     out = Path(output) if output is not None else Path("runs") / f"{name}.h5"
     if not out.parent.exists() and output is None:
         out.parent.mkdir(parents=True, exist_ok=True)
+    if restart is not None:
+        restart = Path(restart)
+        if not restart.is_file():
+            raise _core.OutputError(f"restart: no such file: {restart}")
+        if out.exists() and out.resolve() == restart.resolve():
+            raise _core.OutputError(
+                f"restart: the output {out} must be another file than the run restarted from"
+            )
     callback = _print_progress if progress is True else (progress or None)
     t0 = time.perf_counter()
     with _sigterm_stops_cleanly():
@@ -162,6 +177,7 @@ def simulate(
             threads=threads or 0,
             end_time=end_time or 0.0,
             progress=callback,
+            restart=str(restart or ""),
         )
     if progress is True:
         sys.stderr.write(f"\n  {result['status']} in {time.perf_counter() - t0:.1f} s\n")

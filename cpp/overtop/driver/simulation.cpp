@@ -8,10 +8,12 @@
 #include <limits>
 #include <sstream>
 
+#include "case/parse.hpp"
 #include "geometry/geometry.hpp"
 #include "kernels/kernels.hpp"
 #include "measures/measures.hpp"
 #include "output/hdf5_writer.hpp"
+#include "output/run_file.hpp"
 #include "physics/eos_tait.hpp"
 
 namespace overtop {
@@ -447,20 +449,189 @@ void Simulation::record_series() {
   series_.rows.push_back(std::move(row));
 }
 
+void Simulation::write_snapshot(Hdf5Writer& out, double next_output, bool diagnostic) {
+  // The retired particles so far, when there are new ones: a killed run's file has them too.
+  if (retired_id_.size() != retired_written_) {
+    const std::vector<double> ids(retired_id_.begin(), retired_id_.end());
+    out.write_array("/retired/id", ids, "1");
+    out.write_array("/retired/time", retired_time_, "s");
+    out.write_array("/retired/x", retired_x_, "m");
+    out.write_array("/retired/y", retired_y_, "m");
+    out.write_array("/retired/u", retired_u_, "m/s");
+    out.write_array("/retired/v", retired_v_, "m/s");
+    retired_written_ = retired_id_.size();
+  }
+  SnapshotView s{};
+  s.time = t_;
+  s.n = P_.size();
+  s.x = P_.x.data(), s.y = P_.y.data(), s.u = P_.u.data(), s.v = P_.v.data();
+  s.rho = P_.rho.data(), s.p = P_.p.data(), s.type = P_.kind.data(), s.id = P_.id.data();
+  // What a restart needs beyond the particles (docs/output_format.md).
+  s.attributes = {{"step", static_cast<double>(step_)},
+                  {"dt", dt_},
+                  {"overtopped_volume", overtopped_},
+                  {"overtopped_at_last_sample", overtopped_at_last_sample_},
+                  {"t_last_sample", t_last_sample_},
+                  {"next_series", next_series_},
+                  {"next_output", next_output},
+                  {"n_retired", static_cast<double>(retired_id_.size())},
+                  {"diagnostic", diagnostic ? 1.0 : 0.0}};
+  out.write_snapshot(s);
+}
+
 namespace {
 
-void write_snapshot(Hdf5Writer& out, const Particles& P, double t) {
-  SnapshotView s{};
-  s.time = t;
-  s.n = P.size();
-  s.x = P.x.data(), s.y = P.y.data(), s.u = P.u.data(), s.v = P.v.data();
-  s.rho = P.rho.data(), s.p = P.p.data(), s.type = P.kind.data(), s.id = P.id.data();
-  out.write_snapshot(s);
+/// The case in a run's file must be the one given, but for run.end_time and run.threads.
+void check_same_case(const std::string& in_file, const std::string& given,
+                     const std::string& path) {
+  auto strip = [](const std::string& text) {
+    toml::table t = toml::parse(text);
+    if (auto* run = t["run"].as_table()) run->erase("end_time"), run->erase("threads");
+    return t;
+  };
+  toml::table a, b;
+  try {
+    a = strip(in_file), b = strip(given);
+  } catch (const toml::parse_error&) {
+    throw OutputError("restart: " + path + ": its case_text is not a valid case");
+  }
+  auto text_of = [](const toml::table& t, std::string_view key) {
+    toml::table one;
+    if (const toml::node* n = t.get(key)) one.insert(key, *n);
+    std::ostringstream out;
+    out << one;
+    return out.str();
+  };
+  std::string keys;
+  for (const toml::table* t : {&a, &b})
+    for (auto&& entry : *t) {
+      const std::string key(entry.first.str());
+      if (keys.find("[" + key + "]") == std::string::npos && text_of(a, key) != text_of(b, key))
+        keys += "[" + key + "]";
+    }
+  if (keys.empty()) return;
+  throw CaseError("<case>", "differs from the case of the run in " + path + " (in " + keys +
+                                "); a restart may change only run.end_time and run.threads");
+}
+
+/// The snapshot of `in` to restart from (its index in `names`): the last regular one (not a
+/// failed run's diagnostic one), with the restart state, before the case's end time. Throws
+/// CaseError or OutputError, before anything is written.
+std::size_t restart_snapshot(const RunFile& in, const std::vector<std::string>& names,
+                             const Case& c) {
+  const std::string& path = in.path();
+  check_same_case(in.text_attribute("case_text"), c.source_text, path);
+  for (std::size_t k = names.size(); k-- > 0;) {
+    const auto a = in.snapshot_attributes(names[k]);
+    if (a.count("diagnostic") && a.at("diagnostic") != 0.0) continue;
+    if (!a.count("step"))
+      throw OutputError("restart: " + path + ": snapshot " + names[k] +
+                        " holds no restart state (written by an overtop without restarts)");
+    if (a.at("time") >= c.run.end_time - 1e-12)
+      throw CaseError("run.end_time", "the run in " + path +
+                                          " already reached t = " + fmt(a.at("time")) +
+                                          " s: give a later end time (--end-time)");
+    return k;
+  }
+  throw OutputError("restart: " + path + ": no snapshot to restart from");
 }
 
 }  // namespace
 
+double Simulation::restore(const std::string& path, Hdf5Writer* out) {
+  const RunFile in(path);
+  const auto names = in.snapshot_names();
+  const std::size_t last = restart_snapshot(in, names, case_);
+  const SnapshotData s = in.snapshot(names[last]);
+  const auto& a = s.attributes;
+  const double time = a.at("time");
+
+  // Particles: the state from the snapshot, in its order; kind and normals from the scene.
+  std::vector<std::int64_t> at(static_cast<std::size_t>(P_.size()), -1);
+  for (std::size_t i = 0; i < P_.size(); ++i)
+    if (P_.id[i] >= 0 && static_cast<std::size_t>(P_.id[i]) < at.size()) at[P_.id[i]] = i;
+  Particles Q;
+  for (std::size_t k = 0; k < s.x.size(); ++k) {
+    const std::int32_t id = s.id[k];
+    const std::int64_t i = id >= 0 && static_cast<std::size_t>(id) < at.size() ? at[id] : -1;
+    if (i < 0 || P_.kind[i] != s.type[k])
+      throw OutputError("restart: " + path + ": particle id " + std::to_string(id) +
+                        " of snapshot " + s.name + " is not in the scene built from the case");
+    Q.push_back(s.x[k], s.y[k], s.u[k], s.v[k], s.rho[k], static_cast<Kind>(s.type[k]), id,
+                P_.nx[i], P_.ny[i]);
+  }
+  P_ = std::move(Q);
+  t_ = time;
+  step_ = static_cast<long long>(a.at("step"));
+  dt_ = a.at("dt");
+  overtopped_ = a.at("overtopped_volume");
+  overtopped_at_last_sample_ = a.at("overtopped_at_last_sample");
+  t_last_sample_ = a.at("t_last_sample");
+  next_series_ = a.at("next_series");
+  interaction_->forget_list();
+
+  // Retired particles up to the snapshot.
+  const auto r_time = in.array("/retired/time");
+  const auto r_id = in.array("/retired/id"), r_x = in.array("/retired/x"),
+             r_y = in.array("/retired/y"), r_u = in.array("/retired/u"),
+             r_v = in.array("/retired/v");
+  for (std::size_t k = 0; k < r_time.size() && k < r_id.size(); ++k) {
+    if (r_time[k] > time) continue;
+    retired_id_.push_back(static_cast<std::int32_t>(r_id[k]));
+    retired_time_.push_back(r_time[k]);
+    retired_x_.push_back(r_x.at(k)), retired_y_.push_back(r_y.at(k));
+    retired_u_.push_back(r_u.at(k)), retired_v_.push_back(r_v.at(k));
+  }
+  if (retired_id_.size() != static_cast<std::size_t>(a.at("n_retired")))
+    throw OutputError("restart: " + path + ": /retired holds " +
+                      std::to_string(retired_id_.size()) + " particles up to t = " + fmt(time) +
+                      " s, the snapshot says " + fmt(a.at("n_retired")));
+
+  // Series rows up to the snapshot.
+  int width = 0;
+  const auto times = in.series("time", width);
+  std::size_t rows = 0;
+  while (rows < times.size() && times[rows] <= time) ++rows;
+  series_.rows.assign(rows, {});
+  for (std::size_t c = 0; c < series_.names.size(); ++c) {
+    const auto data = in.series(series_.names[c], width);
+    if (width != series_.widths[c] || data.size() < rows * static_cast<std::size_t>(width))
+      throw OutputError("restart: " + path + ": /series/" + series_.names[c] +
+                        " does not match the case's series");
+    for (std::size_t r = 0; r < rows; ++r)
+      series_.rows[r].insert(series_.rows[r].end(), data.begin() + r * width,
+                             data.begin() + (r + 1) * width);
+  }
+
+  // The new file starts with everything the old one held up to the snapshot.
+  if (out) {
+    out->set_attribute("restarted_from", path);
+    out->set_attribute("restart_time", time, "s");
+    std::size_t row = 0;
+    for (std::size_t k = 0; k <= last; ++k) {
+      SnapshotData old = in.snapshot(names[k]);
+      if (old.attributes.count("diagnostic") && old.attributes.at("diagnostic") != 0.0) continue;
+      const double t = old.attributes.at("time");
+      for (; row < rows && series_.rows[row][0] <= t; ++row) out->append_series(series_.rows[row]);
+      SnapshotView v{};
+      v.time = t;
+      v.n = old.x.size();
+      v.x = old.x.data(), v.y = old.y.data(), v.u = old.u.data(), v.v = old.v.data();
+      v.rho = old.rho.data(), v.p = old.p.data(), v.type = old.type.data(), v.id = old.id.data();
+      for (const auto& [key, value] : old.attributes)
+        if (key != "time") v.attributes.emplace_back(key, value);
+      out->write_snapshot(v);
+    }
+    for (; row < rows; ++row) out->append_series(series_.rows[row]);
+  }
+  return a.at("next_output");
+}
+
 RunResult Simulation::run(const RunOptions& options) {
+  if (!options.restart.empty()) {  // refuse a wrong restart before the output file exists
+    const RunFile in(options.restart);
+    restart_snapshot(in, in.snapshot_names(), case_);
+  }
   if (options.output.empty()) return run_with(options, nullptr);
   Hdf5Writer out(options.output, options.overwrite);
   try {
@@ -533,20 +704,30 @@ RunResult Simulation::run_with(const RunOptions& options, Hdf5Writer* out) {
     out->write_array("/retired/y", retired_y_, "m");
     out->write_array("/retired/u", retired_u_, "m/s");
     out->write_array("/retired/v", retired_v_, "m/s");
+    retired_written_ = retired_id_.size();
     out->finish(complete, status);
     result.output = out->path();
   };
 
-  equation_of_state();
-  sample();
-  next_series_ = res_.series_interval;
   double next_output = case_.run.output_interval;
   double last_snapshot = -1.0;
   auto snapshot = [&] {
-    if (out && last_snapshot < t_) write_snapshot(*out, P_, t_);
+    if (last_snapshot >= t_) return;
+    if (out) write_snapshot(*out, next_output, false);
+    // The next step re-bins and builds its neighbour list afresh, with or without a file: a
+    // run restarted from this snapshot starts the same way.
+    interaction_->forget_list();
     last_snapshot = t_;
   };
-  snapshot();
+  if (!options.restart.empty()) {
+    next_output = restore(options.restart, out);
+    last_snapshot = t_;
+  } else {
+    equation_of_state();
+    sample();
+    next_series_ = res_.series_interval;
+    snapshot();
+  }
   double last_report = 0.0;
   const long long step0 = step_;
   const double end = case_.run.end_time;
@@ -564,8 +745,8 @@ RunResult Simulation::run_with(const RunOptions& options, Hdf5Writer* out) {
         next_series_ += res_.series_interval;
       }
       if (t_ >= next_output - 1e-12) {
-        snapshot();
         next_output += case_.run.output_interval;
+        snapshot();
       }
       if (options.progress && elapsed() - last_report >= 1.0) {
         last_report = elapsed();
@@ -579,7 +760,7 @@ RunResult Simulation::run_with(const RunOptions& options, Hdf5Writer* out) {
   } catch (const SimulationError& e) {
     if (out) {
       equation_of_state();
-      write_snapshot(*out, P_, t_);
+      write_snapshot(*out, next_output, true);
     }
     finish(false, std::string("failed: ") + e.what());
     throw;

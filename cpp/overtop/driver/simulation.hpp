@@ -66,6 +66,9 @@ struct RunOptions {
   bool overwrite = false;
   std::function<void(const Progress&)> progress;  // called about once per wall second
   const std::atomic<bool>* stop = nullptr;        // set to request a clean stop (signals)
+  // A previous run's file (RUN.h5, or the RUN.h5.partial of a killed run): continue from its
+  // last regular snapshot to case.run.end_time, writing `output` (which must be another file).
+  std::string restart;
 };
 
 struct RunResult {
@@ -111,6 +114,10 @@ class Simulation {
 
  private:
   RunResult run_with(const RunOptions& options, Hdf5Writer* out);  // out: null for no file
+  /// Takes the state of the last regular snapshot of `path` (and its series rows and retired
+  /// particles), copies what the run wrote up to it into `out`; returns the next output time.
+  double restore(const std::string& path, Hdf5Writer* out);
+  void write_snapshot(Hdf5Writer& out, double next_output, bool diagnostic);
   void build_scene();
   void sort_and_bin();
   InteractionStats evaluate();
@@ -138,6 +145,7 @@ class Simulation {
   // Retired particles (left the domain): never silently dropped.
   std::vector<std::int32_t> retired_id_;
   std::vector<double> retired_time_, retired_x_, retired_y_, retired_u_, retired_v_;
+  std::size_t retired_written_ = 0;  // retired particles in the file's /retired so far
 };
 
 }  // namespace overtop

@@ -551,6 +551,7 @@ void Hdf5Writer::Impl::write_snapshot(const SnapshotView& s) {
            H5Gclose, what);
   write_scalar_attribute(group.get(), "time", s.time);
   write_string_attribute(group.get(), "time_unit", "s");
+  for (const auto& [key, value] : s.attributes) write_scalar_attribute(group.get(), key, value);
   const hid_t g = group.get();
   write_dataset(g, "x", s.x, s.n, "m", "position, horizontal");
   write_dataset(g, "y", s.y, s.n, "m", "position, vertical (up)");

@@ -26,6 +26,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace overtop {
@@ -57,6 +58,8 @@ struct SnapshotView {
   const float* p = nullptr;           // Pa
   const std::int8_t* type = nullptr;  // 0 fluid, 1 fixed boundary, 2 moving boundary, 3 retired
   const std::int32_t* id = nullptr;
+  // More float64 attributes of the snapshot group (the driver's restart state: step, ...).
+  std::vector<std::pair<std::string, double>> attributes;
 };
 
 class Hdf5Writer {

@@ -65,6 +65,13 @@ class Interaction {
   /// would not cover another step's motion. While it does, the binning (and the particle order)
   /// is kept and the list serves several steps (a Verlet list).
   bool wants_binning(const Particles& P, const CellList& cells) const;
+  /// Forgets the neighbour list and what it learnt of the motion: the next step re-bins and
+  /// starts afresh. The driver calls it at every snapshot, so that a run restarted from one
+  /// continues exactly as the run did.
+  void forget_list() {
+    have_list_ = false;
+    moved_ = growth_ = growth_previous_ = drift_ = 0.0;
+  }
 
  private:
   void build_list(const Particles& P, const CellList& cells);
