@@ -68,6 +68,13 @@ class Interaction {
   /// Whether the list was rebuilt since the binning from cells the particles have drifted out
   /// of (by up to about a cell): a search over those cells then needs a wider stencil.
   bool cells_drifted() const { return drift_ > 0.0; }
+  /// Forgets the neighbour list and what it learnt of the motion: the next step re-bins and
+  /// starts afresh. The driver calls it at every snapshot, so that a run restarted from one
+  /// continues exactly as the run did.
+  void forget_list() {
+    have_list_ = false;
+    moved_ = growth_ = growth_previous_ = drift_ = 0.0;
+  }
 
  private:
   void build_list(const Particles& P, const CellList& cells);
