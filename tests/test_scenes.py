@@ -83,15 +83,15 @@ def test_validation_command_end_to_end(tmp_path: Path) -> None:
 
 def test_single_wave_run_stops_once_the_front_has_receded(tmp_path: Path) -> None:
     """measure.runup.stop_when_receded (set by the template): the run ends after the run-up
-    peak, once the front is back below half of it, well before the end-time cap."""
+    peak, once the front is back below 0.8 of it, well before the end-time cap."""
     case = solitary_beach(depth=0.26, height=0.083, tan_beta=0.1074, resolution=0.03,
                           numerics={"coefsound": 10.0}, threads=1)
     run = overtop.simulate(case, output=tmp_path / "beach.h5")
     r = run.series["runup"]
     peak = int(np.nanargmax(r))
-    assert run.complete and "receded below 0.5 of its peak" in run.status
+    assert run.complete and "receded below 0.8 of its peak" in run.status
     assert run.series["time"][-1] < 0.9 * case["run"]["end_time"]
-    assert 0 < peak < len(r) - 1 and r[-1] < 0.5 * r[peak] and r[peak] > 3 * 0.03
+    assert 0 < peak < len(r) - 1 and r[-1] < 0.8 * r[peak] and r[peak] > 3 * 0.03
 
 
 def test_stop_when_receded_is_checked() -> None:

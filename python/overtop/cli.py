@@ -6,6 +6,7 @@ import argparse
 import json
 import sys
 from collections.abc import Sequence
+from typing import Any
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
@@ -48,6 +49,28 @@ def _cmd_params(args: argparse.Namespace) -> int:
     return 0
 
 
+def _numerics_overrides(items: list[str]) -> dict[str, Any]:
+    """`--numerics KEY=VALUE` items as a [numerics] table; VALUE is read as TOML (10, "mdbc",
+    mdbc unquoted as a string), a dotted KEY as nested tables (density_diffusion.delta=0.1)."""
+    import tomllib
+
+    table: dict[str, Any] = {}
+    for item in items:
+        key, sep, text = item.partition("=")
+        if not sep or not key.strip():
+            raise SystemExit(f"overtop validation: --numerics {item!r}: expected KEY=VALUE")
+        try:
+            value = tomllib.loads(f"v = {text}")["v"]
+        except tomllib.TOMLDecodeError:
+            value = text
+        *parents, leaf = key.strip().split(".")
+        node = table
+        for part in parents:
+            node = node.setdefault(part, {})
+        node[leaf] = value
+    return table
+
+
 def _cmd_validation(args: argparse.Namespace) -> int:
     from .validation import run_validation, summarise, write_outputs
 
@@ -58,8 +81,9 @@ def _cmd_validation(args: argparse.Namespace) -> int:
     except ValueError:
         pass
     rows = [int(i) for i in args.rows.split(",")] if args.rows else None
+    numerics = _numerics_overrides(args.numerics or [])
     records = run_validation(kinds, resolution, args.output, jobs=args.jobs,
-                             threads=args.threads, rows=rows)
+                             threads=args.threads, rows=rows, numerics=numerics or None)
     for path in write_outputs(records, args.output):
         print(path)
     for kind in kinds:
@@ -106,6 +130,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("-j", "--jobs", type=int, default=1, help="cases run at once")
     p.add_argument("-t", "--threads", type=int, default=0, help="threads per case")
     p.add_argument("--rows", help="comma-separated row indices (default: all rows)")
+    p.add_argument("--numerics", action="append", metavar="KEY=VALUE",
+                   help="a [numerics] setting for every case, e.g. coefsound=10 or boundary=mdbc "
+                        "(repeatable; the case files' checks apply)")
     p.set_defaults(func=_cmd_validation)
 
     for module in ("formulas_cli", "sweep.cli", "report.cli"):

@@ -124,11 +124,11 @@ def solitary_beach(
         walls.append([geo.x_top, max(geo.y_top - 6 * dp, 0.0)])
     measure: dict[str, Any] = {
         "gauges": [round(geo.crest_x, 6), round(geo.crest_x / 2, 6), 0.0],
-        # A single wave: the run ends once the front has fallen back below half its peak
+        # A single wave: the run ends once the front has fallen back by a fifth of its peak
         # (run.end_time, sized from a conservative run-up estimate, is only the cap).
         "runup": {
             "slope": [[0.0, 0.0], [round(geo.x_top, 6), round(geo.y_top, 6)]],
-            "stop_when_receded": 0.5,
+            "stop_when_receded": 0.8,
         },
     }
     if freeboard is not None:

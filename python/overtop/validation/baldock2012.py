@@ -12,6 +12,7 @@ only d, H (at the toe) and Z change from row to row.
 from __future__ import annotations
 
 import csv
+import hashlib
 import json
 import os
 import time
@@ -24,6 +25,7 @@ from typing import Any
 
 import numpy as np
 
+from .._core import __version__
 from ..scenes import solitary_beach
 
 TAN_BETA = 0.1074  # 1:9.31 (Baldock et al. 2012)
@@ -90,10 +92,17 @@ def _run_one(args: tuple[Row, dict[str, Any], str]) -> dict[str, Any]:
     row, case, out_dir = args
     out = Path(out_dir)
     record_path = out / f"{case['case']['name']}.json"
-    if record_path.is_file():  # resume: a finished case is not recomputed
-        return json.loads(record_path.read_text())
+    # The resolved case and the code version identify a result: a finished one is read back
+    # (resume), one from other settings or another version is recomputed.
+    key = hashlib.sha256(
+        (json.dumps(case, sort_keys=True) + __version__).encode()).hexdigest()[:16]
+    if record_path.is_file():
+        done = json.loads(record_path.read_text())
+        if done.get("case_hash") == key:
+            return done
     record: dict[str, Any] = {**asdict(row), "case": case["case"]["name"],
-                              "dp": case["resolution"]["dp"]}
+                              "dp": case["resolution"]["dp"], "case_hash": key,
+                              "numerics": case.get("numerics", {})}
     t0 = time.perf_counter()
     try:
         run = simulate(case, output=out / f"{case['case']['name']}.h5", overwrite=True)
