@@ -1,0 +1,124 @@
+#!/usr/bin/env python3
+"""Speed-accuracy study: Baldock et al. (2012) rows at several particle spacings and sound speeds.
+
+Each point is one case of the validation campaign (overtop.validation, the same template and
+physics as `overtop validation baldock2012`) run with 1 thread; its wall time and its error
+against the laboratory value are appended to results.csv beside this script (with the commit, the
+machine and its load average), and plot.png shows error against wall time.
+
+    python3 benchmarks/speed_accuracy/run.py --case runup:3 --dp 0.02 0.014 0.01 --coefsound 20 10
+    python3 benchmarks/speed_accuracy/run.py --plot-only
+
+Runs resume: a point already in the work folder (-o) with the same settings is read back.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import os
+import platform
+import subprocess
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+RESULTS = HERE / "results.csv"
+FIELDS = ["commit", "machine", "load_before", "kind", "row", "d", "H", "Z", "dp", "coefsound",
+          "boundary", "n_particles", "wall_time_s", "lab", "sph", "error_pct", "R_strict_over_d",
+          "R_highest_over_d", "H_toe", "status"]
+
+
+def _commit() -> str:
+    try:
+        return subprocess.run(["git", "-C", str(HERE), "rev-parse", "--short=12", "HEAD"],
+                              capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def _machine() -> str:
+    model = platform.processor() or platform.machine()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return f"{model}, {os.cpu_count()} cores"
+
+
+def run_points(cases: list[str], dps: list[float], sounds: list[float], boundary: str,
+               work: Path) -> None:
+    from overtop.validation import run_validation
+
+    for spec in cases:
+        kind, _, index = spec.partition(":")
+        for cs in sounds:
+            for dp in dps:
+                load = os.getloadavg()[0]
+                numerics = {"coefsound": cs, "boundary": boundary}
+                folder = work / f"{kind}_{index}_dp{dp:g}_cs{cs:g}_{boundary}"
+                (rec,) = run_validation([kind], dp, folder, jobs=1, threads=1,
+                                        numerics=numerics, rows=[int(index)])
+                row = {"commit": _commit(), "machine": _machine(), "load_before": f"{load:.2f}",
+                       "kind": kind, "row": index, "coefsound": cs, "boundary": boundary}
+                row.update({k: rec.get(k, "") for k in FIELDS if k not in row})
+                new = not RESULTS.is_file()
+                with RESULTS.open("a", newline="") as f:
+                    w = csv.DictWriter(f, fieldnames=FIELDS)
+                    if new:
+                        w.writeheader()
+                    w.writerow(row)
+                print(f"{spec} dp={dp:g} cs={cs:g}: error {rec.get('error_pct', float('nan')):+.1f}"
+                      f" % in {rec.get('wall_time_s', float('nan')):.0f} s", flush=True)
+
+
+def plot() -> Path:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    with RESULTS.open() as f:
+        rows = [r for r in csv.DictReader(f) if r["error_pct"]]
+    fig, ax = plt.subplots(figsize=(6.5, 4.2))
+    groups: dict[tuple[str, str, str, str], list[dict[str, str]]] = {}
+    for r in rows:
+        groups.setdefault((r["kind"], r["row"], r["coefsound"], r["boundary"]), []).append(r)
+    for (kind, row, cs, boundary), pts in sorted(groups.items()):
+        pts.sort(key=lambda r: float(r["wall_time_s"]))
+        ax.plot([float(r["wall_time_s"]) for r in pts], [float(r["error_pct"]) for r in pts],
+                "o-", label=f"{kind} row {row}, coefsound {cs}, {boundary}")
+        for r in pts:
+            ax.annotate(f"dp {float(r['dp']) * 1000:g} mm",
+                        (float(r["wall_time_s"]), float(r["error_pct"])), fontsize=7,
+                        xytext=(3, 3), textcoords="offset points")
+    ax.axhline(0.0, color="k", lw=0.5)
+    ax.set_xscale("log")
+    ax.set_xlabel("wall time per case, 1 thread (s)")
+    ax.set_ylabel("error against the laboratory (%)")
+    ax.set_title("Baldock et al. (2012): error vs wall time")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    out = HERE / "plot.png"
+    fig.savefig(out, dpi=120)
+    return out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--case", nargs="+", default=["runup:3"], help="KIND:ROW (row index)")
+    ap.add_argument("--dp", nargs="+", type=float, default=[0.02, 0.014, 0.01])
+    ap.add_argument("--coefsound", nargs="+", type=float, default=[20.0, 10.0])
+    ap.add_argument("--boundary", default="dbc")
+    ap.add_argument("-o", "--work", type=Path, default=Path("runs/speed_accuracy"))
+    ap.add_argument("--plot-only", action="store_true")
+    a = ap.parse_args()
+    if not a.plot_only:
+        run_points(a.case, a.dp, a.coefsound, a.boundary, a.work)
+    print(plot())
+
+
+if __name__ == "__main__":
+    main()
