@@ -30,6 +30,7 @@ enum class KernelType { WendlandC2, CubicSpline, QuinticSpline, Gaussian, Quadra
 enum class DensityDiffusionType { None, MolteniColagrossi, Fourtakas };
 enum class ViscosityType { Artificial, Laminar };
 enum class BoundaryType { DBC, MDBC, MonaghanKos };
+enum class WallFrictionType { None, LogLaw };
 enum class IntegratorType { Symplectic, Verlet };
 enum class NeighbourSearchType { CellList, BruteForce };
 
@@ -117,6 +118,8 @@ struct Numerics {
   double alpha = 0.01;  // artificial viscosity coefficient
   BoundaryType boundary = BoundaryType::DBC;
   int boundary_layers = 3;
+  WallFrictionType wall_friction = WallFrictionType::None;
+  double wall_roughness = 0.0;  // m, equivalent sand roughness k_s of the walls
   IntegratorType integrator = IntegratorType::Symplectic;
   int verlet_steps = 40;  // Verlet: an Euler step every N steps
   double cfl = 0.2;

@@ -44,6 +44,13 @@ const std::vector<std::pair<std::string, BoundaryType>>& enum_names<BoundaryType
 }
 
 template <>
+const std::vector<std::pair<std::string, WallFrictionType>>& enum_names<WallFrictionType>() {
+  static const std::vector<std::pair<std::string, WallFrictionType>> names = {
+      {"none", WallFrictionType::None}, {"log-law", WallFrictionType::LogLaw}};
+  return names;
+}
+
+template <>
 const std::vector<std::pair<std::string, IntegratorType>>& enum_names<IntegratorType>() {
   static const std::vector<std::pair<std::string, IntegratorType>> names = {
       {"symplectic", IntegratorType::Symplectic}, {"verlet", IntegratorType::Verlet}};
@@ -250,6 +257,13 @@ std::vector<ParameterInfo> build_registry() {
           "ghost-node densities (mdbc, English et al. 2021) or Monaghan-Kos repulsive walls"),
       integer("numerics.boundary_layers", n.boundary_layers, Bounds::closed(1, 8),
               "boundary particle layers of a wall without its own `layers`"),
+      choice("numerics.wall_friction", n.wall_friction,
+             "shear stress at the walls: none, or the law of the wall (log-law: viscous "
+             "sublayer, smooth to rough log law, Launder & Spalding 1974) at the first layer's "
+             "ghost nodes"),
+      real("numerics.wall_roughness", "m", n.wall_roughness, Bounds::closed(0, 1),
+           "equivalent sand roughness k_s of the walls for numerics.wall_friction = log-law "
+           "(0 = hydraulically smooth)"),
       choice("numerics.integrator", n.integrator, "time integration scheme"),
       integer("numerics.verlet_steps", n.verlet_steps, Bounds::closed(1, 1000),
               "Verlet: an Euler step every N steps"),

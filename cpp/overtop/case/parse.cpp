@@ -634,19 +634,19 @@ void parse_wave(const toml::table& root, Case& c) {
   check_applies(t, "gamma", w.spectrum == WaveSpec::Spectrum::Jonswap, "spectrum = \"jonswap\"", w);
 
   if (solitary) {
-  if (w.depth > 0 && !(w.height / w.depth < kSolitaryHeightLimit)) {
-    throw CaseError("wave.height", "H/d = " + num(w.height / w.depth) + " (H = " + num(w.height) +
-                                       ", d = " + num(w.depth) +
-                                       ") must be below the limiting solitary-wave height " +
-                                       num(kSolitaryHeightLimit));
-  }
-  if (w.method == WaveSpec::Method::InitialCondition) {
-    if (t.get("crest_x") == nullptr) {
-      throw CaseError("wave.crest_x", "required key missing (float, m) with method = \"" +
-                                          enum_name(w.method) + "\"");
+    if (w.depth > 0 && !(w.height / w.depth < kSolitaryHeightLimit)) {
+      throw CaseError("wave.height", "H/d = " + num(w.height / w.depth) + " (H = " + num(w.height) +
+                                         ", d = " + num(w.depth) +
+                                         ") must be below the limiting solitary-wave height " +
+                                         num(kSolitaryHeightLimit));
     }
-    check_inside_x(c, w.crest_x, "wave.crest_x");
-  }
+    if (w.method == WaveSpec::Method::InitialCondition) {
+      if (t.get("crest_x") == nullptr) {
+        throw CaseError("wave.crest_x", "required key missing (float, m) with method = \"" +
+                                            enum_name(w.method) + "\"");
+      }
+      check_inside_x(c, w.crest_x, "wave.crest_x");
+    }
     return;
   }
   // Regular and irregular waves: made by a piston, from a period.
@@ -755,8 +755,8 @@ void parse_numerics(const toml::table& root, Case& c) {
   const toml::table& t =
       section(root, "", "numerics",
               {"kernel", "coefh", "coefsound", "c0", "gamma", "density_diffusion", "viscosity",
-               "boundary", "boundary_layers", "integrator", "verlet_steps", "cfl", "dt_fixed",
-               "dt_min", "neighbour_search"});
+               "boundary", "boundary_layers", "wall_friction", "wall_roughness", "integrator",
+               "verlet_steps", "cfl", "dt_fixed", "dt_min", "neighbour_search"});
   Numerics& n = c.numerics;
   read(t, "numerics.kernel", n.kernel);
   read(t, "numerics.coefh", n.coefh);
@@ -771,6 +771,8 @@ void parse_numerics(const toml::table& root, Case& c) {
   read(visc, "numerics.viscosity.alpha", n.alpha);
   read(t, "numerics.boundary", n.boundary);
   read(t, "numerics.boundary_layers", n.boundary_layers);
+  read(t, "numerics.wall_friction", n.wall_friction);
+  read(t, "numerics.wall_roughness", n.wall_roughness);
   read(t, "numerics.integrator", n.integrator);
   read(t, "numerics.verlet_steps", n.verlet_steps);
   read(t, "numerics.cfl", n.cfl);

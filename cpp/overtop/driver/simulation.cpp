@@ -203,15 +203,19 @@ void Simulation::build_scene() {
   check_fluid_side(c, fluid, layers);
   const auto walls = geometry::lay_walls(c.walls, dp, layers);
   rest_x_.assign(fluid.pos.size() + walls.pos.size(), 0.0);
-  if (nm.boundary == BoundaryType::MDBC) {  // ghost nodes mirrored across the wall's surface
-    std::vector<float> gx(walls.pos.size()), gy(walls.pos.size());
-    for (std::size_t k = 0; k < walls.pos.size(); ++k) {
-      gx[k] = static_cast<float>(2.0 * walls.depth[k] * walls.normal[k].x());
-      gy[k] = static_cast<float>(2.0 * walls.depth[k] * walls.normal[k].y());
-    }
+  // Ghost nodes mirrored across the wall's surface: the modified DBC's densities, the wall
+  // function's velocities.
+  std::vector<float> gx(walls.pos.size()), gy(walls.pos.size());
+  for (std::size_t k = 0; k < walls.pos.size(); ++k) {
+    gx[k] = static_cast<float>(2.0 * walls.depth[k] * walls.normal[k].x());
+    gy[k] = static_cast<float>(2.0 * walls.depth[k] * walls.normal[k].y());
+  }
+  if (nm.wall_friction == WallFrictionType::LogLaw)
+    wall_shear_ = std::make_unique<boundaries::WallShear>(nm.kernel, res_.h, dp, c.rho0, c.nu,
+                                                          nm.wall_roughness, next_id, gx, gy);
+  if (nm.boundary == BoundaryType::MDBC)
     ghost_nodes_ = std::make_unique<boundaries::GhostNodes>(nm.kernel, res_.h, res_.mass, c.rho0,
                                                             next_id, std::move(gx), std::move(gy));
-  }
   for (std::size_t k = 0; k < walls.pos.size(); ++k) {
     const bool moving = c.walls[walls.wall[k]].motion != MotionType::None;
     rest_x_[next_id] = walls.pos[k].x();
@@ -311,6 +315,9 @@ std::string Simulation::physics_description() const {
   d += "; equation of state Tait (Monaghan 1994), gamma " + fmt(case_.numerics.gamma);
   d += "; integrator " + std::string(integrator_->name());
   d += case_.numerics.dt_fixed > 0.0 ? "; fixed dt" : "; variable dt (Monaghan & Kos 1999)";
+  if (wall_shear_)
+    d += "; wall shear: law of the wall (Launder & Spalding 1974), k_s " +
+         fmt(case_.numerics.wall_roughness) + " m";
   if (paddle_) d += "; " + paddle_->description();
   for (const waves::DampingZone& zone : damping_) d += "; " + zone.description();
   return d;
@@ -366,9 +373,12 @@ void Simulation::equation_of_state() {
 }
 
 InteractionStats Simulation::evaluate() {
-  if (ghost_nodes_) ghost_nodes_->apply(P_, *cells_, interaction_->cells_drifted() ? 2 : 1);
+  const int reach = interaction_->cells_drifted() ? 2 : 1;
+  if (ghost_nodes_) ghost_nodes_->apply(P_, *cells_, reach);
   equation_of_state();
-  return interaction_->compute(P_, *cells_);
+  const InteractionStats stats = interaction_->compute(P_, *cells_);
+  if (wall_shear_) wall_shear_->apply(P_, *cells_, reach);
+  return stats;
 }
 
 void Simulation::move_walls(Particles& P, double t) const {

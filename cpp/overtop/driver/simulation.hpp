@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "boundaries/ghost_nodes.hpp"
+#include "boundaries/wall_shear.hpp"
 #include "case/case.hpp"
 #include "integrators/integrators.hpp"
 #include "neighbours/cell_list.hpp"
@@ -140,10 +141,11 @@ class Simulation {
   PermuteScratch permute_scratch_;  // sort_and_bin's reorder buffers, reused every step
   std::unique_ptr<Interaction> interaction_;
   std::unique_ptr<boundaries::GhostNodes> ghost_nodes_;  // the modified DBC's wall densities
+  std::unique_ptr<boundaries::WallShear> wall_shear_;    // the wall function's bed friction
   std::unique_ptr<Integrator> integrator_;
-  std::unique_ptr<waves::Paddle> paddle_;     // the wavemaker's signal, if any
+  std::unique_ptr<waves::Paddle> paddle_;    // the wavemaker's signal, if any
   std::vector<waves::DampingZone> damping_;  // [[damping]] zones, applied after each step
-  std::vector<double> rest_x_;  // by particle id: rest x of moving wall particles
+  std::vector<double> rest_x_;               // by particle id: rest x of moving wall particles
   InteractionStats last_stats_;
   double t_ = 0, dt_ = 0, next_series_ = 0;
   long long step_ = 0;

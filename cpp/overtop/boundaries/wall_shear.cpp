@@ -1,0 +1,97 @@
+#include "boundaries/wall_shear.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "kernels/kernels.hpp"
+#include "neighbours/cell_list.hpp"
+#include "particles/particles.hpp"
+
+namespace overtop::boundaries {
+
+WallShear::WallShear(KernelType kernel, double h, double dp, double rho0, double nu,
+                     double roughness, std::int32_t first_id, const std::vector<float>& offset_x,
+                     const std::vector<float>& offset_y)
+    : h_(h),
+      dp_(dp),
+      rho0_(rho0),
+      nu_(nu),
+      roughness_(roughness),
+      first_id_(first_id),
+      offset_x_(offset_x),
+      offset_y_(offset_y) {
+  for (std::size_t k = 0; k < offset_x_.size(); ++k)
+    if (std::hypot(offset_x_[k], offset_y_[k]) >= 2.0 * dp) offset_x_[k] = offset_y_[k] = 0.0f;
+  fn_ = kernels::with_kernel(
+      kernel, h, [](auto k) -> Fn { return &WallShear::apply_with<typename decltype(k)::shape>; });
+}
+
+double WallShear::friction_velocity(double u_t, double y) const {
+  const double u = std::fabs(u_t);
+  if (!(u > 0.0) || !(y > 0.0)) return 0.0;
+  const double laminar = std::sqrt(nu_ * u / y);  // tau = rho nu u / y
+  if (roughness_ <= 0.0 && laminar * y / nu_ < kSublayerPlus) return laminar;
+  // Log law: fixed-point iteration on u* = kappa u / ln(y / y0(u*)), from the laminar value
+  // (contracting: d ln(y0) / d ln(u*) is at most 1 and ln(y / y0) is above kappa here).
+  double us = std::max(laminar, 1e-6);
+  for (int it = 0; it < 50; ++it) {
+    const double y0 = nu_ / (9.0 * us) + roughness_ / 30.0;
+    if (y <= y0 * std::exp(kKappa)) return laminar;  // within the roughness/sublayer
+    const double next = kKappa * u / std::log(y / y0);
+    if (std::fabs(next - us) <= 1e-10 * us) return next;
+    us = next;
+  }
+  return us;
+}
+
+void WallShear::apply(Particles& P, const CellList& cells, int reach) {
+  fn_(*this, P, cells, reach);
+}
+
+template <class Shape>
+void WallShear::apply_with(WallShear& s, Particles& P, const CellList& cells, int reach) {
+  const kernels::Kernel<Shape> kernel(s.h_);
+  const double support2 = static_cast<double>(kernel.support2);
+  const double mass = s.rho0_ * s.dp_ * s.dp_;  // kg/m
+  const std::size_t n = P.size();
+  // Serial: a few thousand wall particles, each adding to the fluid particles around it.
+  for (std::size_t b = 0; b < n; ++b) {
+    if (P.is_fluid(b)) continue;
+    const auto k = static_cast<std::size_t>(P.id[b] - s.first_id_);
+    const double ox = s.offset_x_[k], oy = s.offset_y_[k];
+    if (ox == 0.0 && oy == 0.0) continue;  // not in the first layer
+    const double dist = std::hypot(ox, oy), nx = ox / dist, ny = oy / dist;
+    const double xg = P.x[b] + ox, yg = P.y[b] + oy;
+    s.near_.clear(), s.weight_.clear();
+    double sw = 0.0, su = 0.0, sv = 0.0;
+    cells.for_each_range(xg, yg, reach, [&](std::size_t first, std::size_t last) {
+      for (std::size_t j = first; j < last; ++j) {
+        if (!P.is_fluid(j)) continue;
+        const double dx = P.x[j] - xg, dy = P.y[j] - yg, r2 = dx * dx + dy * dy;
+        if (r2 >= support2) continue;
+        const double w = kernel.W(static_cast<float>(std::sqrt(r2))) * mass / P.rho[j];
+        s.near_.push_back(static_cast<std::uint32_t>(j));
+        s.weight_.push_back(static_cast<float>(w));
+        sw += w, su += w * P.u[j], sv += w * P.v[j];
+      }
+    });
+    // Only a wetted wall: the ghost node's support at least half full (Shepard sum >= 1/2).
+    if (sw < 0.5) continue;
+    const double du = su / sw - P.u[b], dv = sv / sw - P.v[b];  // relative to the wall
+    const double un = du * nx + dv * ny, tx = du - un * nx, ty = dv - un * ny;
+    const double ut = std::hypot(tx, ty);
+    if (!(ut > 0.0)) continue;
+    const double us = s.friction_velocity(ut, 0.5 * dist);
+    // Force per unit width tau ds against the slip (ds = dp along the wall), shared by weight.
+    const double force = s.rho0_ * us * us * s.dp_;
+    const double fx = -force * tx / ut, fy = -force * ty / ut;
+    for (std::size_t t = 0; t < s.near_.size(); ++t) {
+      const std::uint32_t j = s.near_[t];
+      const double share = s.weight_[t] / sw / mass;  // 1/kg per metre of width
+      P.ax[j] += static_cast<float>(fx * share);
+      P.ay[j] += static_cast<float>(fy * share);
+    }
+  }
+}
+
+}  // namespace overtop::boundaries
