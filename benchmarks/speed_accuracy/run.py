@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import json
 import os
 import platform
 import subprocess
@@ -24,8 +25,8 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 RESULTS = HERE / "results.csv"
 FIELDS = ["commit", "machine", "load_before", "kind", "row", "d", "H", "Z", "dp", "coefsound",
-          "boundary", "n_particles", "wall_time_s", "lab", "sph", "error_pct", "R_strict_over_d",
-          "R_highest_over_d", "H_toe", "status"]
+          "boundary", "numerics", "n_particles", "wall_time_s", "lab", "sph", "error_pct",
+          "R_strict_over_d", "R_highest_over_d", "H_toe", "status"]
 
 
 def _commit() -> str:
@@ -49,7 +50,7 @@ def _machine() -> str:
 
 
 def run_points(cases: list[str], dps: list[float], sounds: list[float], boundary: str,
-               work: Path) -> None:
+               extra: dict[str, object], work: Path) -> None:
     from overtop.validation import run_validation
 
     for spec in cases:
@@ -57,12 +58,14 @@ def run_points(cases: list[str], dps: list[float], sounds: list[float], boundary
         for cs in sounds:
             for dp in dps:
                 load = os.getloadavg()[0]
-                numerics = {"coefsound": cs, "boundary": boundary}
-                folder = work / f"{kind}_{index}_dp{dp:g}_cs{cs:g}_{boundary}"
+                numerics = {"coefsound": cs, "boundary": boundary, **extra}
+                tag = "".join(f"_{k}-{v}" for k, v in sorted(extra.items()))
+                folder = work / f"{kind}_{index}_dp{dp:g}_cs{cs:g}_{boundary}{tag}"
                 (rec,) = run_validation([kind], dp, folder, jobs=1, threads=1,
                                         numerics=numerics, rows=[int(index)])
                 row = {"commit": _commit(), "machine": _machine(), "load_before": f"{load:.2f}",
-                       "kind": kind, "row": index, "coefsound": cs, "boundary": boundary}
+                       "kind": kind, "row": index, "coefsound": cs, "boundary": boundary,
+                       "numerics": json.dumps(extra, sort_keys=True)}
                 row.update({k: rec.get(k, "") for k in FIELDS if k not in row})
                 new = not RESULTS.is_file()
                 with RESULTS.open("a", newline="") as f:
@@ -81,15 +84,18 @@ def plot() -> Path:
     import matplotlib.pyplot as plt
 
     with RESULTS.open() as f:
-        rows = [r for r in csv.DictReader(f) if r["error_pct"]]
+        rows = [r for r in csv.DictReader(f) if r["error_pct"] and r["wall_time_s"]]
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
-    groups: dict[tuple[str, str, str, str], list[dict[str, str]]] = {}
+    groups: dict[tuple[str, str, str, str, str], list[dict[str, str]]] = {}
     for r in rows:
-        groups.setdefault((r["kind"], r["row"], r["coefsound"], r["boundary"]), []).append(r)
-    for (kind, row, cs, boundary), pts in sorted(groups.items()):
+        key = (r["kind"], r["row"], r["coefsound"], r["boundary"], r.get("numerics") or "{}")
+        groups.setdefault(key, []).append(r)
+    for (kind, row, cs, boundary, extra), pts in sorted(groups.items()):
+        more = ", ".join(f"{k} {v}" for k, v in json.loads(extra).items())
         pts.sort(key=lambda r: float(r["wall_time_s"]))
         ax.plot([float(r["wall_time_s"]) for r in pts], [float(r["error_pct"]) for r in pts],
-                "o-", label=f"{kind} row {row}, coefsound {cs}, {boundary}")
+                "o-", label=f"{kind} row {row}, coefsound {cs}, {boundary}"
+                + (f", {more}" if more else ""))
         for r in pts:
             ax.annotate(f"dp {float(r['dp']) * 1000:g} mm",
                         (float(r["wall_time_s"]), float(r["error_pct"])), fontsize=7,
@@ -112,11 +118,15 @@ def main() -> None:
     ap.add_argument("--dp", nargs="+", type=float, default=[0.02, 0.014, 0.01])
     ap.add_argument("--coefsound", nargs="+", type=float, default=[20.0, 10.0])
     ap.add_argument("--boundary", default="dbc")
+    ap.add_argument("--numerics", action="append", default=[], metavar="KEY=VALUE",
+                    help="another [numerics] setting, e.g. wall_friction=log-law (repeatable)")
     ap.add_argument("-o", "--work", type=Path, default=Path("runs/speed_accuracy"))
     ap.add_argument("--plot-only", action="store_true")
     a = ap.parse_args()
     if not a.plot_only:
-        run_points(a.case, a.dp, a.coefsound, a.boundary, a.work)
+        from overtop.cli import _numerics_overrides
+
+        run_points(a.case, a.dp, a.coefsound, a.boundary, _numerics_overrides(a.numerics), a.work)
     print(plot())
 
 

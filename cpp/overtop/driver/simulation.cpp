@@ -488,9 +488,17 @@ void Simulation::define_series() {
 }
 
 bool Simulation::receded() const {
-  // A rise of a few spacings first, so that the still shoreline's jitter does not count.
+  // Below the fraction f of a peak at least a few spacings high (the still shoreline's jitter
+  // does not count), and for at least as long as a ballistic front, decelerated by gravity
+  // along the slope only, needs to fall back that far: sqrt(2 (1 - f) R / g) / sin(beta). The
+  // front cannot recede faster than that; a faster drop is the measure jumping back (a clump of
+  // the swash tongue coming off), not the down-rush.
   const double f = case_.runup.stop_when_receded;
-  return f > 0.0 && runup_peak_ > 3.0 * case_.dp && runup_now_ < f * runup_peak_;
+  if (!(f > 0.0) || !(runup_peak_ > 3.0 * case_.dp) || !(runup_now_ < f * runup_peak_))
+    return false;
+  const Vec2 s = case_.runup.slope_end - case_.runup.slope_start;
+  const double sin_beta = std::fabs(s.y()) / s.norm();
+  return t_ - t_peak_ >= std::sqrt(2.0 * (1.0 - f) * runup_peak_ / case_.gravity) / sin_beta;
 }
 
 void Simulation::record_series() {
@@ -513,7 +521,7 @@ void Simulation::record_series() {
         measures::runup(P_, *cells_, case_.runup, res_.swl, case_.dp, res_.film, kRunupNeighbours);
     row.insert(row.end(), {r.connected, r.highest_particle, r.connected_strict, r.film_tip});
     if (std::isfinite(r.connected)) runup_now_ = r.connected;
-    runup_peak_ = std::max(runup_peak_, runup_now_);
+    if (runup_now_ > runup_peak_) runup_peak_ = runup_now_, t_peak_ = t_;
   }
   if (case_.overtopping.enabled) {
     row.push_back(overtopped_);
@@ -684,7 +692,9 @@ double Simulation::restore(const std::string& path, Hdf5Writer* out) {
   if (case_.runup.enabled) {
     const auto r = in.series("runup", width);
     for (std::size_t k = 0; k < rows && k < r.size(); ++k)
-      if (std::isfinite(r[k])) runup_now_ = r[k], runup_peak_ = std::max(runup_peak_, r[k]);
+      if (std::isfinite(r[k])) runup_now_ = r[k];
+    for (std::size_t k = 0; k < rows && k < r.size(); ++k)
+      if (std::isfinite(r[k]) && r[k] > runup_peak_) runup_peak_ = r[k], t_peak_ = times[k];
   }
 
   // The new file starts with everything the old one held up to the snapshot.
