@@ -25,6 +25,14 @@ RESOLUTIONS: dict[str, tuple[float, float]] = {
 }
 
 
+#: The template's wall physics (docs/validation.md §4): modified dynamic boundary particles
+#: (English et al. 2021), so that a swash film rests on the bed instead of about half a spacing
+#: above it, with the law-of-the-wall bed shear stress of a smooth bed (Launder & Spalding 1974),
+#: the friction a film a few particles thick cannot resolve. No constant is fitted: with them the
+#: run-up changes by 2 % between 14 and 10 mm, where dynamic boundary particles change by 15 %.
+BEACH_NUMERICS: dict[str, Any] = {"boundary": "mdbc", "wall_friction": "log-law"}
+
+
 @dataclass(frozen=True)
 class SolitaryGeometry:
     """Derived lengths of a solitary-wave beach scene (m, s)."""
@@ -165,6 +173,5 @@ def solitary_beach(
             "threads": threads,
         },
     }
-    if numerics:
-        case["numerics"] = dict(numerics)
+    case["numerics"] = {**BEACH_NUMERICS, **(numerics or {})}
     return case
