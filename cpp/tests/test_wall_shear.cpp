@@ -47,43 +47,46 @@ TEST_CASE("wall function: viscous sublayer and log law (Launder & Spalding 1974)
 }
 
 TEST_CASE("wall function: the force on a sheet flow is tau times the wetted length") {
-  for (const double dp : {0.01, 0.005}) {
-    CAPTURE(dp);
-    const double U = 1.5, length = 0.4;  // a sheet of 6 rows sliding at U over a flat bed
-    const int columns = static_cast<int>(std::lround(length / dp));
-    Particles P;
-    std::int32_t id = 0;
-    for (int r = 0; r < 6; ++r)
-      for (int c = 0; c < columns; ++c)
-        P.push_back((c + 0.5) * dp, (r + 0.5) * dp, static_cast<float>(U), 0.0f,
-                    static_cast<float>(kRho0), Kind::Fluid, id++);
-    const std::int32_t first_wall = id;
-    std::vector<float> gx, gy;
-    int first_layer_under_fluid = 0;
-    for (int l = 0; l < 3; ++l)
-      for (int c = -4; c < columns + 4; ++c) {
-        const double x = (c + 0.5) * dp, depth = (l + 0.5) * dp;
-        P.push_back(x, -depth, 0.0f, 0.0f, static_cast<float>(kRho0), Kind::Boundary, id++, 0.0f,
-                    1.0f);
-        gx.push_back(0.0f);
-        gy.push_back(static_cast<float>(2.0 * depth));
-        if (l == 0 && c >= 2 && c < columns - 2) ++first_layer_under_fluid;
-      }
-    const double h = 1.2 * std::sqrt(2.0) * dp;
-    boundaries::WallShear shear(KernelType::WendlandC2, h, dp, kRho0, kNu, 0.0, first_wall, gx, gy);
-    CellList cells(-0.1, 0.6, -0.1, 0.2, 2.0 * h);
-    const auto order = cells.bin(P.x, P.y);
-    P.permute(std::vector<std::size_t>(order.begin(), order.end()));
-    P.ax.assign(P.size(), 0.0f), P.ay.assign(P.size(), 0.0f);
-    shear.apply(P, cells);
-    double fx = 0.0, fy = 0.0;
-    for (std::size_t i = 0; i < P.size(); ++i)
-      if (P.is_fluid(i)) fx += kRho0 * dp * dp * P.ax[i], fy += kRho0 * dp * dp * P.ay[i];
-    const double us = shear.friction_velocity(U, 0.5 * dp);
-    // Away from the sheet's ends every first-layer particle's node is wetted: the force lies
-    // between tau on that length and tau on the whole wetted bed (plus a spacing at each end).
-    CHECK(fy == doctest::Approx(0.0).epsilon(1e-9));
-    CHECK(-fx >= kRho0 * us * us * dp * first_layer_under_fluid * (1.0 - 1e-5));
-    CHECK(-fx <= kRho0 * us * us * (length + 2.0 * dp) * (1.0 + 1e-5));
-  }
+  for (const int rows : {6, 1})  // a deep sheet and a film one particle thick
+    for (const double dp : {0.01, 0.005}) {
+      CAPTURE(dp);
+      CAPTURE(rows);
+      const double U = 1.5, length = 0.4;  // a sheet sliding at U over a flat bed
+      const int columns = static_cast<int>(std::lround(length / dp));
+      Particles P;
+      std::int32_t id = 0;
+      for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < columns; ++c)
+          P.push_back((c + 0.5) * dp, (r + 0.5) * dp, static_cast<float>(U), 0.0f,
+                      static_cast<float>(kRho0), Kind::Fluid, id++);
+      const std::int32_t first_wall = id;
+      std::vector<float> gx, gy;
+      int first_layer_under_fluid = 0;
+      for (int l = 0; l < 3; ++l)
+        for (int c = -4; c < columns + 4; ++c) {
+          const double x = (c + 0.5) * dp, depth = (l + 0.5) * dp;
+          P.push_back(x, -depth, 0.0f, 0.0f, static_cast<float>(kRho0), Kind::Boundary, id++, 0.0f,
+                      1.0f);
+          gx.push_back(0.0f);
+          gy.push_back(static_cast<float>(2.0 * depth));
+          if (l == 0 && c >= 2 && c < columns - 2) ++first_layer_under_fluid;
+        }
+      const double h = 1.2 * std::sqrt(2.0) * dp;
+      boundaries::WallShear shear(KernelType::WendlandC2, h, dp, kRho0, kNu, 0.0, first_wall, gx,
+                                  gy);
+      CellList cells(-0.1, 0.6, -0.1, 0.2, 2.0 * h);
+      const auto order = cells.bin(P.x, P.y);
+      P.permute(std::vector<std::size_t>(order.begin(), order.end()));
+      P.ax.assign(P.size(), 0.0f), P.ay.assign(P.size(), 0.0f);
+      shear.apply(P, cells);
+      double fx = 0.0, fy = 0.0;
+      for (std::size_t i = 0; i < P.size(); ++i)
+        if (P.is_fluid(i)) fx += kRho0 * dp * dp * P.ax[i], fy += kRho0 * dp * dp * P.ay[i];
+      const double us = shear.friction_velocity(U, 0.5 * dp);
+      // Away from the sheet's ends every first-layer particle's node is wetted: the force lies
+      // between tau on that length and tau on the whole wetted bed (plus a spacing at each end).
+      CHECK(fy == doctest::Approx(0.0).epsilon(1e-9));
+      CHECK(-fx >= kRho0 * us * us * dp * first_layer_under_fluid * (1.0 - 1e-5));
+      CHECK(-fx <= kRho0 * us * us * (length + 2.0 * dp) * (1.0 + 1e-5));
+    }
 }

@@ -63,20 +63,23 @@ void WallShear::apply_with(WallShear& s, Particles& P, const CellList& cells, in
     const double dist = std::hypot(ox, oy), nx = ox / dist, ny = oy / dist;
     const double xg = P.x[b] + ox, yg = P.y[b] + oy;
     s.near_.clear(), s.weight_.clear();
-    double sw = 0.0, su = 0.0, sv = 0.0;
+    double sw = 0.0, su = 0.0, sv = 0.0, nearest2 = support2;
     cells.for_each_range(xg, yg, reach, [&](std::size_t first, std::size_t last) {
       for (std::size_t j = first; j < last; ++j) {
         if (!P.is_fluid(j)) continue;
         const double dx = P.x[j] - xg, dy = P.y[j] - yg, r2 = dx * dx + dy * dy;
         if (r2 >= support2) continue;
+        nearest2 = std::min(nearest2, r2);
         const double w = kernel.W(static_cast<float>(std::sqrt(r2))) * mass / P.rho[j];
         s.near_.push_back(static_cast<std::uint32_t>(j));
         s.weight_.push_back(static_cast<float>(w));
         sw += w, su += w * P.u[j], sv += w * P.v[j];
       }
     });
-    // Only a wetted wall: the ghost node's support at least half full (Shepard sum >= 1/2).
-    if (sw < 0.5) continue;
+    // Only a wetted wall: fluid within a spacing of the node (y = dp/2 in front of the wall), so
+    // that a film one particle thick drags on the bed under it, and the tip of a film on about
+    // the length it covers.
+    if (!(sw > 0.0) || nearest2 > s.dp_ * s.dp_) continue;
     const double du = su / sw - P.u[b], dv = sv / sw - P.v[b];  // relative to the wall
     const double un = du * nx + dv * ny, tx = du - un * nx, ty = dv - un * ny;
     const double ut = std::hypot(tx, ty);

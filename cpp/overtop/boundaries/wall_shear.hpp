@@ -24,7 +24,9 @@ namespace boundaries {
 /// with kappa = 0.41 and k_s the equivalent sand roughness (Christoffersen & Jonsson 1985). The
 /// shear force tau ds = rho0 u*^2 ds on the wall's length ds (the particle spacing along it) acts
 /// against u_t on the fluid particles around the ghost node, shared by their kernel weights: the
-/// total force on the fluid is the wall's shear stress times its wetted length, at any spacing.
+/// total force on the fluid is the wall's shear stress times its wetted length, at any spacing
+/// (a wall segment is wetted when a fluid particle lies within 1 dp of its node: a film one
+/// particle thick is held back as much as a deep flow at the same speed).
 class WallShear {
  public:
   static constexpr double kKappa = 0.41, kSublayerPlus = 11.06;
