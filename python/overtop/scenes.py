@@ -128,8 +128,12 @@ def solitary_beach(
         [0.0, 0.0],
         [geo.x_top, geo.y_top],
     ]
-    if freeboard is not None:  # the crest edge, and a short drop behind it
-        walls.append([geo.x_top, max(geo.y_top - 6 * dp, 0.0)])
+    if freeboard is not None:
+        # The crest edge and a face down to the bed level: the structure is closed, so water
+        # that has passed the crest falls into the sink and cannot run back under the slope
+        # (a short face let a film clinging to it wrap round its foot and back across the
+        # control section, which counted it out again).
+        walls.append([geo.x_top, -2 * dp])
     measure: dict[str, Any] = {
         "gauges": [round(geo.crest_x, 6), round(geo.crest_x / 2, 6), 0.0],
         # A single wave: the run ends once the front has fallen back by a fifth of its peak
