@@ -86,6 +86,18 @@ def build_cases(
     ]
 
 
+def _leaked(run: Any, case: dict[str, Any]) -> float:
+    """Water (L per m) that left the domain through its floor in front of the crest section:
+    through the beach, not over it (none should; a wall model that leaks shows it here)."""
+    gone = run.retired
+    if not gone or len(gone.get("x", [])) == 0:
+        return 0.0
+    x_c = case["measure"].get("overtopping", {}).get("x", float("inf"))
+    floor = case["domain"]["y"][0]
+    n = int(np.count_nonzero((gone["x"] < x_c) & (gone["y"] <= floor)))
+    return 1000.0 * n * case["resolution"]["dp"] ** 2
+
+
 def _run_one(args: tuple[Row, dict[str, Any], str]) -> dict[str, Any]:
     from .. import SimulationError, simulate
 
@@ -118,6 +130,7 @@ def _run_one(args: tuple[Row, dict[str, Any], str]) -> dict[str, Any]:
             R_strict_over_d=float(np.nanmax(s["runup_strict"]) / row.d),
             R_film_over_d=float(np.nanmax(s["runup_film_tip"]) / row.d),
             V_L_per_m=run.overtopping_volume,
+            leaked_L_per_m=_leaked(run, case),
         )
         sph = record["R_over_d"] if row.kind == "runup" else record["V_L_per_m"]
         record["sph"] = sph
@@ -208,7 +221,7 @@ def write_outputs(records: Sequence[dict[str, Any]], out_dir: str | os.PathLike[
                   f"Wall time per case: median {s['median_wall_time_s']:.0f} s, "
                   f"max {s['max_wall_time_s']:.0f} s.", "",
                   "| d (m) | H (m) | Z (m) | lab | overtop | error | earlier | dp (m) | N | "
-                  "wall (s) |", "|---|---|---|---|---|---|---|---|---|---|"]
+                  "wall (s) | leaked (L/m) |", "|---|---|---|---|---|---|---|---|---|---|---|"]
         for r in records:
             if r["kind"] != kind or "error_pct" not in r:
                 continue
@@ -216,7 +229,8 @@ def write_outputs(records: Sequence[dict[str, Any]], out_dir: str | os.PathLike[
             lines.append(
                 f"| {r['d']:g} | {r['H']:g} | {z} | {r['lab']:.3f} | {r['sph']:.3f} | "
                 f"{r['error_pct']:+.1f} % | {r['earlier_sph']:.3f} | {r['dp']:.4f} | "
-                f"{r['n_particles']} | {r['wall_time_s']:.0f} |")
+                f"{r['n_particles']} | {r['wall_time_s']:.0f} | "
+                f"{r.get('leaked_L_per_m', float('nan')):.2f} |")
         lines.append("")
     summary = out / "baldock2012_summary.md"
     summary.write_text("\n".join(lines))
