@@ -88,7 +88,10 @@ def plot() -> Path:
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
     groups: dict[tuple[str, str, str, str, str], list[dict[str, str]]] = {}
     for r in rows:
-        key = (r["kind"], r["row"], r["coefsound"], r["boundary"], r.get("numerics") or "{}")
+        extra = json.loads(r.get("numerics") or "{}")
+        if "wall function v1" in r["status"]:  # superseded version, kept apart
+            extra["version"] = "v1"
+        key = (r["kind"], r["row"], r["coefsound"], r["boundary"], json.dumps(extra))
         groups.setdefault(key, []).append(r)
     for (kind, row, cs, boundary, extra), pts in sorted(groups.items()):
         more = ", ".join(f"{k} {v}" for k, v in json.loads(extra).items())
