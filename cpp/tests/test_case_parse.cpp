@@ -276,7 +276,7 @@ TEST_CASE("case: the registry describes the defaults and bounds the parser uses"
                                                               {"wave.type", "solitary"},
                                                               {"wave.height", "0.05"}};
   // The wave keys of each type go to a case of that type; [[damping]] is an array of tables.
-  const std::set<std::string> solitary_keys = {"type",  "height", "depth",
+  const std::set<std::string> solitary_keys = {"type",   "height", "depth",
                                                "theory", "method", "crest_x"};
   const std::set<std::string> regular_keys = {"order"};
   std::map<std::string, std::string> sections;
@@ -303,7 +303,8 @@ TEST_CASE("case: the registry describes the defaults and bounds the parser uses"
   std::string text;
   for (const auto& [name, body] : sections)
     text += name == "damping" ? "[[damping]]\nx = [0.5, 0.6]\n" + body : "[" + name + "]\n" + body;
-  std::string paddle_case = kMinimal + "[[wall]]\npoints = [[0.0, 0.3], [0.0, 0.0]]\nmotion = \"piston\"\n";
+  std::string paddle_case =
+      kMinimal + "[[wall]]\npoints = [[0.0, 0.3], [0.0, 0.0]]\nmotion = \"piston\"\n";
   INFO(regular);
   CHECK_NOTHROW(parse_case_text(paddle_case + "[wave]\n" + regular));
   INFO(irregular);
@@ -535,9 +536,9 @@ TEST_CASE("case: regular and irregular waves, and damping zones") {
   CHECK(i.wave.band_min == 0.6);
   CHECK(i.wave.band_max == 2.5);
   // A piston wall of the older spelling still makes a solitary wave.
-  CHECK_NOTHROW(parse_case_text(
-      edit(paddle, "motion = \"piston\"", "motion = \"piston-solitary\"") +
-      "[wave]\ntype = \"solitary\"\nheight = 0.05\nmethod = \"piston\"\n"));
+  CHECK_NOTHROW(
+      parse_case_text(edit(paddle, "motion = \"piston\"", "motion = \"piston-solitary\"") +
+                      "[wave]\ntype = \"solitary\"\nheight = 0.05\nmethod = \"piston\"\n"));
 
   expect_error(paddle + "[wave]\ntype = \"regular\"\nheight = 0.02\n", "wave.period",
                "required key missing (float, s, > 0) with type = \"regular\"");
@@ -554,8 +555,8 @@ TEST_CASE("case: regular and irregular waves, and damping zones") {
                "applies to irregular waves only, not to type = \"regular\"");
   expect_error(paddle + regular + "crest_x = 0.3\n", "wave.crest_x",
                "applies to solitary waves only");
-  expect_error(paddle + irregular + "spectrum = \"pierson-moskowitz\"\ngamma = 2.0\n",
-               "wave.gamma", "applies to spectrum = \"jonswap\" only");
+  expect_error(paddle + irregular + "spectrum = \"pierson-moskowitz\"\ngamma = 2.0\n", "wave.gamma",
+               "applies to spectrum = \"jonswap\" only");
   expect_error(paddle + irregular + "gamma = 0.5\n", "wave.gamma", "must be in [1, 20], got 0.5");
   expect_error(paddle + irregular + "seed = -1\n", "wave.seed", "must be in [0, 999999], got -1");
   expect_error(paddle + irregular + "components = 0\n", "wave.components",
@@ -568,16 +569,19 @@ TEST_CASE("case: regular and irregular waves, and damping zones") {
                "regular waves are made by a piston only");
   expect_error(paddle + regular + "duration = 3.0\n", "wave.duration",
                "at least twice the ramp time (4 s: ramped up, then down), got 3");
-  expect_error(paddle + "[wave]\ntype = \"solitary\"\nheight = 0.05\nperiod = 1.0\n",
-               "wave.period", "applies to regular and irregular waves only");
+  expect_error(paddle + "[wave]\ntype = \"solitary\"\nheight = 0.05\nperiod = 1.0\n", "wave.period",
+               "applies to regular and irregular waves only");
   expect_error(kMinimal + regular, "wave.method",
                "\"piston\" needs exactly one [[wall]] with motion = \"piston\", found 0");
   expect_error(edit(paddle, "motion = \"piston\"", "motion = \"piston-solitary\"") + regular,
                "wall[1].motion", "\"piston-solitary\" is for a solitary wave");
-  expect_error(paddle + "[wave]\ntype = \"solitary\"\nheight = 0.05\nmethod = \"piston\"\n"
-               "start_x = 0.0\n", "wave.start_x", "removed: the paddle's rest position is its");
+  expect_error(paddle +
+                   "[wave]\ntype = \"solitary\"\nheight = 0.05\nmethod = \"piston\"\n"
+                   "start_x = 0.0\n",
+               "wave.start_x", "removed: the paddle's rest position is its");
 
-  const Case d = parse_case_text(kMinimal + "[[damping]]\nx = [0.5, 0.6]\n[[damping]]\n"
+  const Case d = parse_case_text(kMinimal +
+                                 "[[damping]]\nx = [0.5, 0.6]\n[[damping]]\n"
                                  "x = [0.1, 0.0]\nstrength = 5\n");
   REQUIRE(d.damping.size() == 2);
   CHECK(d.damping[0].strength == DampingSpec{}.strength);
