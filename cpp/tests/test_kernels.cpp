@@ -14,6 +14,7 @@
 #include "overtop/kernels/kernels.hpp"
 
 using namespace overtop::kernels;
+using overtop::kPi;
 
 namespace {
 

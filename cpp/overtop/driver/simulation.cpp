@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "case/parse.hpp"
+#include "common/numbers.hpp"
 #include "geometry/geometry.hpp"
 #include "kernels/kernels.hpp"
 #include "measures/measures.hpp"
@@ -23,7 +24,6 @@ namespace overtop {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kLimitingSolitary = 0.78;  // H/d above which no solitary wave exists
 constexpr std::int8_t kFluid = static_cast<std::int8_t>(Kind::Fluid);
 constexpr std::int8_t kMoving = static_cast<std::int8_t>(Kind::Moving);
@@ -32,13 +32,6 @@ constexpr float kRhoLow = 0.7f, kRhoHigh = 1.3f;
 // Run-up: a particle counts when at least this many fluid particles lie within 2 dp of it
 // (more than a one-particle chain: a single-layer film particle has two).
 constexpr int kRunupNeighbours = 3;
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
 
 /// The face of the piston paddle at rest: the largest x of the moving wall's points.
 double paddle_face_x(const std::vector<WallSpec>& walls) {

@@ -11,10 +11,9 @@
 #include <cmath>
 
 #include "case/case.hpp"
+#include "common/numbers.hpp"
 
 namespace overtop::kernels {
-
-constexpr double kPi = 3.14159265358979323846;
 
 /// Wendland (1995) C2 "quintic": w = (1 - q/2)^4 (2q + 1), support 2h, alpha_d = 7 / (4 pi h^2).
 struct WendlandC2 {

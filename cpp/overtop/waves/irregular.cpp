@@ -2,11 +2,12 @@
 
 #include <cmath>
 
+#include "common/numbers.hpp"
+
 namespace overtop::waves {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kB = 1.25;  // the 5/4 of exp(-5/4 x^-4)
 
 /// Integral of the x^-5 exp(-b x^-4) tail from a to infinity: (1 - exp(-b a^-4)) / (4 b).

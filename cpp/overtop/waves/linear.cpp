@@ -2,11 +2,11 @@
 
 #include <cmath>
 
+#include "common/numbers.hpp"
+
 namespace overtop::waves {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
+namespace {}
 
 double wave_number(double omega, double depth, double gravity) {
   // Dimensionless: x = omega^2 h / g = y tanh y with y = kh.

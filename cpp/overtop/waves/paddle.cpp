@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 
+#include "common/numbers.hpp"
 #include "waves/irregular.hpp"
 #include "waves/linear.hpp"
 #include "waves/solitary.hpp"
@@ -13,17 +13,9 @@ namespace overtop::waves {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kRampPeriods = 2.0;        // default ramp: two (peak) periods
 constexpr double kSamplesPerPeriod = 50.0;  // excursion: samples per shortest period
 constexpr double kMaxExcursionSamples = 2e5;
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
 
 /// Goring's (1978) solitary-wave trajectory (waves/solitary.hpp).
 class SolitaryPaddle final : public Paddle {
