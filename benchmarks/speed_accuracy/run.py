@@ -16,10 +16,11 @@ from __future__ import annotations
 
 import argparse
 import csv
+import importlib.util
 import json
 import os
-import platform
 import subprocess
+import sys
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -38,21 +39,20 @@ def _commit() -> str:
 
 
 def _machine() -> str:
-    model = platform.processor() or platform.machine()
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                model = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    return f"{model}, {os.cpu_count()} cores"
+    """The CPU model and core count, as benchmarks/run.py records them."""
+    spec = importlib.util.spec_from_file_location("engine_bench", HERE.parent / "run.py")
+    assert spec is not None and spec.loader is not None
+    engine_bench = importlib.util.module_from_spec(spec)
+    sys.modules["engine_bench"] = engine_bench  # (its dataclasses look their module up)
+    spec.loader.exec_module(engine_bench)
+    return str(engine_bench.cpu())
 
 
 def run_points(cases: list[str], dps: list[float], sounds: list[float], boundary: str,
                extra: dict[str, object], work: Path) -> None:
     from overtop.validation import run_validation
 
+    commit, machine = _commit(), _machine()  # the checkout the points are run from
     for spec in cases:
         kind, _, index = spec.partition(":")
         for cs in sounds:
@@ -63,7 +63,7 @@ def run_points(cases: list[str], dps: list[float], sounds: list[float], boundary
                 folder = work / f"{kind}_{index}_dp{dp:g}_cs{cs:g}_{boundary}{tag}"
                 (rec,) = run_validation([kind], dp, folder, jobs=1, threads=1,
                                         numerics=numerics, rows=[int(index)])
-                row = {"commit": _commit(), "machine": _machine(), "load_before": f"{load:.2f}",
+                row = {"commit": commit, "machine": machine, "load_before": f"{load:.2f}",
                        "kind": kind, "row": index, "coefsound": cs, "boundary": boundary,
                        "numerics": json.dumps(extra, sort_keys=True)}
                 row.update({k: rec.get(k, "") for k in FIELDS if k not in row})
