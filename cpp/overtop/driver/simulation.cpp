@@ -684,10 +684,11 @@ double Simulation::restore(const std::string& path, Hdf5Writer* out) {
   // The run-up so far (for measure.runup.stop_when_receded), from the restored series.
   if (case_.runup.enabled) {
     const auto r = in.series("runup", width);
-    for (std::size_t k = 0; k < rows && k < r.size(); ++k)
-      if (std::isfinite(r[k])) runup_now_ = r[k];
-    for (std::size_t k = 0; k < rows && k < r.size(); ++k)
-      if (std::isfinite(r[k]) && r[k] > runup_peak_) runup_peak_ = r[k], t_peak_ = times[k];
+    for (std::size_t k = 0; k < rows && k < r.size(); ++k) {
+      if (!std::isfinite(r[k])) continue;
+      runup_now_ = r[k];
+      if (r[k] > runup_peak_) runup_peak_ = r[k], t_peak_ = times[k];
+    }
   }
 
   // The new file starts with everything the old one held up to the snapshot.
