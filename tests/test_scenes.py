@@ -10,7 +10,7 @@ import overtop
 import pytest
 from overtop.scenes import resolution_dp, solitary_beach, solitary_geometry
 from overtop.validation import build_cases, load_rows, summarise, write_outputs
-from overtop.validation.baldock2012 import TAN_BETA
+from overtop.validation.baldock2012 import TAN_BETA, combine_members
 
 
 def test_every_laboratory_row_gives_a_valid_scene() -> None:
@@ -92,6 +92,68 @@ def test_outputs_from_records(tmp_path: Path) -> None:
     assert "| overtop | 3.0 % | 4.0 % | -1.0 % |" in summary
 
 
+def test_ensemble_members_shift_the_wave_by_a_fraction_of_a_spacing() -> None:
+    """Member m of M sets the initial crest m/M of a spacing shoreward and changes nothing
+    else; member 0 is the template's case, name included (so earlier results resume)."""
+    rows = load_rows("overtopping")[:2]
+    base = build_cases(rows, 0.014)
+    assert build_cases(rows, 0.014, member=0, members=3) == base
+    for m in (1, 2):
+        shifted = build_cases(rows, 0.014, member=m, members=3)
+        for a, b in zip(base, shifted, strict=True):
+            assert b["wave"]["crest_x"] - a["wave"]["crest_x"] == pytest.approx(m * 0.014 / 3,
+                                                                                abs=2e-6)
+            assert b["case"]["name"] == a["case"]["name"] + f"_m{m}"
+            assert {k: v for k, v in b.items() if k not in ("wave", "case")} == \
+                {k: v for k, v in a.items() if k not in ("wave", "case")}
+            assert overtop.validate(b) == b["case"]["name"]
+    with pytest.raises(ValueError, match="member"):
+        build_cases(rows, 0.014, member=3, members=3)
+    with pytest.raises(ValueError, match="members"):
+        build_cases(rows, 0.014, members=0)
+    with pytest.raises(ValueError, match="crest_shift"):
+        solitary_beach(depth=0.26, height=0.083, tan_beta=TAN_BETA, resolution=0.01,
+                       crest_shift=0.02)
+    with pytest.raises(ValueError, match="crest_shift"):
+        solitary_beach(depth=0.26, height=0.083, tan_beta=TAN_BETA, resolution=0.01,
+                       crest_shift=0.005, generation="piston")
+
+
+def _member(row: object, v: float, wall: float) -> dict:
+    lab = row.lab  # type: ignore[attr-defined]
+    return {"kind": row.kind, "d": row.d, "H": row.H, "Z": row.Z,  # type: ignore[attr-defined]
+            "lab": lab, "earlier_sph": row.earlier_sph, "sph": v,  # type: ignore[attr-defined]
+            "V_L_per_m": v, "error_pct": 100 * (v - lab) / lab, "dp": 0.014,
+            "n_particles": 100, "earlier_error_pct": 0.0, "wall_time_s": wall,
+            "case": f"c{v}", "status": "complete"}
+
+
+def test_an_ensemble_reports_its_median_and_range(tmp_path: Path) -> None:
+    """combine_members: the row's value is the members' median, the error that of the median,
+    the range spans the members' errors; summarise and write_outputs report the spread."""
+    row = load_rows("overtopping")[0]
+    lab = row.lab
+    group = [_member(row, lab * f, w) for f, w in ((0.9, 100.0), (1.2, 120.0), (0.8, 110.0))]
+    r = combine_members(group)
+    assert r["members"] == 3 and r["member_sph"] == [g["sph"] for g in group]
+    assert r["sph"] == pytest.approx(0.9 * lab) and r["V_L_per_m"] == pytest.approx(0.9 * lab)
+    assert r["error_pct"] == pytest.approx(-10.0)
+    assert (r["error_min_pct"], r["error_max_pct"]) == pytest.approx((-20.0, 20.0))
+    assert r["wall_time_s"] == pytest.approx(110.0)
+    assert r["ensemble_wall_time_s"] == pytest.approx(330.0)
+    single = combine_members(group[:1])
+    assert single["members"] == 1 and single["error_pct"] == pytest.approx(-10.0)
+    broken = dict(group[1])
+    del broken["error_pct"]
+    broken["status"] = "failed: diverged"
+    assert combine_members([group[0], broken])["status"] == "failed: diverged"
+    s = summarise([r], "overtopping")
+    assert s["median_member_range_pct"] == pytest.approx(40.0) and s["members"] == 3
+    write_outputs([r], tmp_path)
+    summary = (tmp_path / "baldock2012_summary.md").read_text()
+    assert "median of 3 runs" in summary and "-20.0 to +20.0 %" in summary
+
+
 @pytest.mark.slow
 def test_validation_command_end_to_end(tmp_path: Path) -> None:
     """One overtopping row at a very coarse spacing, through the CLI's code path."""
@@ -163,3 +225,16 @@ def test_stop_when_receded_is_checked() -> None:
     case["measure"]["runup"]["stop_when_receded"] = 1.0
     with pytest.raises(overtop.CaseError, match=r"measure\.runup\.stop_when_receded"):
         overtop.validate(case)
+
+
+def test_validation_command_rejects_bad_flags(tmp_path: Path) -> None:
+    """The CLI names the flag and the reason before running anything."""
+    from overtop.cli import main
+
+    with pytest.raises(SystemExit, match="--members 0"):
+        main(["validation", "baldock2012", "--members", "0", "-o", str(tmp_path)])
+    with pytest.raises(SystemExit, match="--numerics 'viscosity'"):
+        main(["validation", "baldock2012", "--numerics", "viscosity", "-o", str(tmp_path)])
+    with pytest.raises(SystemExit, match="--rows 'a,b'"):
+        main(["validation", "baldock2012", "--rows", "a,b", "-o", str(tmp_path)])
+    assert not any(tmp_path.iterdir())

@@ -80,10 +80,18 @@ def _cmd_validation(args: argparse.Namespace) -> int:
         resolution = float(args.resolution)
     except ValueError:
         pass
-    rows = [int(i) for i in args.rows.split(",")] if args.rows else None
+    try:
+        rows = [int(i) for i in args.rows.split(",")] if args.rows else None
+    except ValueError:
+        raise SystemExit(f"overtop validation: --rows {args.rows!r}: expected comma-separated "
+                         "row indices, e.g. 0,1,5") from None
     numerics = _numerics_overrides(args.numerics or [])
+    if args.members < 1:
+        raise SystemExit(f"overtop validation: --members {args.members}: expected at least 1 "
+                         "(runs per row)")
     records = run_validation(kinds, resolution, args.output, jobs=args.jobs,
-                             threads=args.threads, rows=rows, numerics=numerics or None)
+                             threads=args.threads, rows=rows, numerics=numerics or None,
+                             members=args.members)
     for path in write_outputs(records, args.output):
         print(path)
     for kind in kinds:
@@ -93,7 +101,10 @@ def _cmd_validation(args: argparse.Namespace) -> int:
                   f"{s['max_abs_error_pct']:.1f} %, bias {s['bias_pct']:+.1f} % "
                   f"(earlier SPH: {s['earlier_mean_abs_error_pct']:.1f} %, "
                   f"{s['earlier_max_abs_error_pct']:.1f} %); median "
-                  f"{s['median_wall_time_s']:.0f} s per case", file=sys.stderr)
+                  f"{s['median_wall_time_s']:.0f} s per case"
+                  + (f"; members' errors span {s['median_member_range_pct']:.1f} points "
+                     "(median over rows)" if "median_member_range_pct" in s else ""),
+                  file=sys.stderr)
     return 0 if all("error_pct" in r for r in records) else 1
 
 
@@ -130,6 +141,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("-j", "--jobs", type=int, default=1, help="cases run at once")
     p.add_argument("-t", "--threads", type=int, default=0, help="threads per case")
     p.add_argument("--rows", help="comma-separated row indices (default: all rows)")
+    p.add_argument("--members", type=int, default=1,
+                   help="runs per row, the wave shifted by 1/members of a spacing each time; "
+                        "the row reports their median and range (default 1)")
     p.add_argument("--numerics", action="append", metavar="KEY=VALUE",
                    help="a [numerics] setting for every case, e.g. coefsound=10 or boundary=mdbc "
                         "(repeatable; the case files' checks apply)")

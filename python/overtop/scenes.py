@@ -117,6 +117,7 @@ def solitary_beach(
     threads: int = 0,
     generation: str = "initial-condition",
     flat_length: float = 10.5,
+    crest_shift: float = 0.0,
 ) -> dict[str, Any]:
     """Case dict: a solitary wave of height H (m) at the toe of a plane beach of slope tan_beta
     in still water of depth d (m); with a freeboard Z (m) the beach is truncated at a crest
@@ -128,6 +129,11 @@ def solitary_beach(
     ``wave.height`` is the paddle's input: calibrate it at the toe gauge
     (:func:`overtop.waves.calibrate_height`) to define H there, as the laboratory does.
 
+    ``crest_shift`` (m, initial-condition only) moves the wave's initial crest shoreward and
+    nothing else: a fraction of dp samples the same wave differently on the particle lattice
+    (the members of an ensemble, :func:`overtop.validation.run_validation`); the wave arrives
+    crest_shift / c earlier.
+
     Gauges: at the initial crest (or mid-flume), half-way to the toe, and at the toe (x = 0). The
     run-up is measured on the slope from the toe to its end; overtopping at the crest edge.
     """
@@ -138,6 +144,12 @@ def solitary_beach(
         raise ValueError(f"flat_length: must be > 0 m, got {flat_length!r}")
     geo = solitary_geometry(depth, height, tan_beta, freeboard)
     dp = resolution_dp(resolution, depth, height)
+    if not math.isfinite(crest_shift) or abs(crest_shift) > dp:
+        raise ValueError(f"crest_shift: must be within one spacing (|shift| <= {dp:g} m), "
+                         f"got {crest_shift!r}")
+    if crest_shift != 0.0 and generation == "piston":
+        raise ValueError("crest_shift: only for generation='initial-condition' (the piston "
+                         "paddle places the wave itself)")
     shoreline = depth / tan_beta
     x_end = geo.x_top + 4 * dp if freeboard is not None else geo.x_top + 2 * dp
     piston = generation == "piston"
@@ -191,7 +203,8 @@ def solitary_beach(
         sol = SolitaryWave(height, depth, G, "rayleigh")
         t_end += 0.5 * sol.duration + (flat_length - abs(geo.crest_x)) / geo.c
     else:
-        wave.update(method="initial-condition", depth=depth, crest_x=round(geo.crest_x, 6))
+        wave.update(method="initial-condition", depth=depth,
+                    crest_x=round(geo.crest_x + crest_shift, 6))
     case: dict[str, Any] = {
         "case": {"name": label},
         "fluid": {

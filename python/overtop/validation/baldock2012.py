@@ -26,7 +26,7 @@ from typing import Any
 import numpy as np
 
 from .._core import __engine_hash__, __version__
-from ..scenes import solitary_beach
+from ..scenes import resolution_dp, solitary_beach
 
 TAN_BETA = 0.1074  # 1:9.31 (Baldock et al. 2012)
 KINDS = ("runup", "overtopping")
@@ -74,16 +74,28 @@ def load_rows(kind: str) -> list[Row]:
 
 def build_cases(
     rows: Sequence[Row], resolution: str | float, numerics: dict[str, Any] | None = None,
-    threads: int = 0,
+    threads: int = 0, member: int = 0, members: int = 1,
 ) -> list[dict[str, Any]]:
-    """One case dict per row, all from the same template and physics."""
-    return [
-        solitary_beach(depth=r.d, height=r.H, tan_beta=TAN_BETA, freeboard=r.Z,
-                       resolution=resolution, numerics=numerics, threads=threads,
-                       name=f"{r.label}_{resolution if isinstance(resolution, str) else 'dp'}",
-                       output_interval=0.25)
-        for r in rows
-    ]
+    """One case dict per row, all from the same template and physics.
+
+    Member m of an ensemble of `members` sets the wave m / members of a spacing further
+    shoreward (``crest_shift``), so the members sample one wave differently on the particle
+    lattice; member 0 is the template itself (its cases keep their names).
+    """
+    if not (isinstance(members, int) and members >= 1):
+        raise ValueError(f"members: expected an integer >= 1, got {members!r}")
+    if not (isinstance(member, int) and 0 <= member < members):
+        raise ValueError(f"member: expected an integer in [0, {members}), got {member!r}")
+    tag = resolution if isinstance(resolution, str) else "dp"
+    cases = []
+    for r in rows:
+        dp = resolution_dp(resolution, r.d, r.H)
+        cases.append(solitary_beach(
+            depth=r.d, height=r.H, tan_beta=TAN_BETA, freeboard=r.Z, resolution=resolution,
+            numerics=numerics, threads=threads,
+            name=f"{r.label}_{tag}" + (f"_m{member}" if member else ""), output_interval=0.25,
+            crest_shift=round(member / members * dp, 6)))
+    return cases
 
 
 def _leaked(run: Any, case: dict[str, Any]) -> float:
@@ -154,10 +166,14 @@ def run_validation(
     threads: int = 0,
     numerics: dict[str, Any] | None = None,
     rows: Sequence[int] | None = None,
+    members: int = 1,
 ) -> list[dict[str, Any]]:
-    """Runs the campaign (resumable: finished cases are read back), returns one record per case.
+    """Runs the campaign (resumable: finished cases are read back), returns one record per row.
 
-    jobs cases run at once in separate processes with `threads` OpenMP threads each.
+    jobs cases run at once in separate processes with `threads` OpenMP threads each. With
+    members > 1 every row is run that many times, the wave shifted by a fraction of a spacing
+    each time (:func:`build_cases`), and its record is the ensemble's (:func:`combine_members`):
+    a thin swash tongue a few particles thick is chaotic, so one run is one draw of its spread.
     """
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -166,23 +182,67 @@ def run_validation(
         selected = load_rows(kind)
         if rows is not None:
             selected = [selected[i] for i in rows if i < len(selected)]
-        cases = build_cases(selected, resolution, numerics, threads)
-        work += [(r, c, str(out)) for r, c in zip(selected, cases, strict=True)]
+        for m in range(members):
+            cases = build_cases(selected, resolution, numerics, threads, m, members)
+            work += [(r, c, str(out)) for r, c in zip(selected, cases, strict=True)]
     if jobs <= 1:
-        return [_run_one(w) for w in work]
-    with ProcessPoolExecutor(max_workers=jobs) as pool:
-        return list(pool.map(_run_one, work))
+        done = [_run_one(w) for w in work]
+    else:
+        with ProcessPoolExecutor(max_workers=jobs) as pool:
+            done = list(pool.map(_run_one, work))
+    by_row: dict[tuple[str, float, float, float | None], list[dict[str, Any]]] = {}
+    for w, record in zip(work, done, strict=True):
+        row = w[0]
+        by_row.setdefault((row.kind, row.d, row.H, row.Z), []).append(record)
+    return [combine_members(group) for group in by_row.values()]
+
+
+#: The record fields an ensemble reports as its members' median.
+MEDIAN_FIELDS = ("sph", "R_over_d", "R_highest_over_d", "R_strict_over_d", "R_film_over_d",
+                 "V_L_per_m", "H_toe", "leaked_L_per_m", "wall_time_s")
+
+
+def combine_members(group: Sequence[dict[str, Any]]) -> dict[str, Any]:
+    """One row's record from its ensemble members' records (member 0 first).
+
+    The measured values are the members' medians (`MEDIAN_FIELDS`; the error is the median's),
+    `member_sph` lists the members' values and `error_min_pct`/`error_max_pct` their range;
+    `ensemble_wall_time_s` is the members' total. With one member the record is that run's,
+    with the same added fields. A row with a failed member keeps the failure's status.
+    """
+    first = dict(group[0])
+    failed = [g for g in group if "error_pct" not in g]
+    if failed:
+        return {**first, "status": failed[0]["status"], "members": len(group)}
+    lab = first["lab"]
+    values = [g["sph"] for g in group]
+    first.update({k: float(np.median([g[k] for g in group])) for k in MEDIAN_FIELDS
+                  if all(isinstance(g.get(k), (int, float)) for g in group)})
+    errors = [100.0 * (v - lab) / lab for v in values]
+    first.update(
+        members=len(group), member_sph=values, error_pct=100.0 * (first["sph"] - lab) / lab,
+        error_min_pct=min(errors), error_max_pct=max(errors),
+        ensemble_wall_time_s=float(sum(g["wall_time_s"] for g in group)),
+        member_cases=[g["case"] for g in group],
+    )
+    return first
 
 
 def summarise(records: Sequence[dict[str, Any]], kind: str) -> dict[str, float]:
-    """Mean and max |error| (%), bias (mean signed error, %), for SPH and the earlier study."""
+    """Mean and max |error| (%), bias (mean signed error, %), for SPH and the earlier study;
+    with ensembles also the median and largest range of the members' errors (% points)."""
     ok = [r for r in records if r["kind"] == kind and "error_pct" in r]
     if not ok:
         return {}
     e = np.array([r["error_pct"] for r in ok])
     p = np.array([r["earlier_error_pct"] for r in ok])
     w = np.array([r["wall_time_s"] for r in ok])
-    return {
+    spread = [r["error_max_pct"] - r["error_min_pct"] for r in ok if r.get("members", 1) > 1]
+    extra = {"members": max(r.get("members", 1) for r in ok)}
+    if spread:
+        extra["median_member_range_pct"] = float(np.median(spread))
+        extra["max_member_range_pct"] = float(np.max(spread))
+    return {**extra,
         "cases": len(ok), "mean_abs_error_pct": float(np.mean(np.abs(e))),
         "max_abs_error_pct": float(np.max(np.abs(e))), "bias_pct": float(np.mean(e)),
         "earlier_mean_abs_error_pct": float(np.mean(np.abs(p))),
@@ -221,16 +281,24 @@ def write_outputs(records: Sequence[dict[str, Any]], out_dir: str | os.PathLike[
                   f"| earlier SPH study | {s['earlier_mean_abs_error_pct']:.1f} % | "
                   f"{s['earlier_max_abs_error_pct']:.1f} % | {s['earlier_bias_pct']:+.1f} % |", "",
                   f"Wall time per case: median {s['median_wall_time_s']:.0f} s, "
-                  f"max {s['max_wall_time_s']:.0f} s.", "",
-                  "| d (m) | H (m) | Z (m) | lab | overtop | error | earlier | dp (m) | N | "
-                  "wall (s) | leaked (L/m) |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+                  f"max {s['max_wall_time_s']:.0f} s.", ""]
+        if "median_member_range_pct" in s:
+            lines += [f"Each row is the median of {s['members']} runs with the wave shifted by a "
+                      f"fraction of a spacing; the members' errors span "
+                      f"{s['median_member_range_pct']:.1f} points (median over rows, largest "
+                      f"{s['max_member_range_pct']:.1f}).", ""]
+        lines += ["| d (m) | H (m) | Z (m) | lab | overtop | error | members' errors | earlier "
+                  "| dp (m) | N | wall (s) | leaked (L/m) |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for r in records:
             if r["kind"] != kind or "error_pct" not in r:
                 continue
             z = f"{r['Z']:g}" if r.get("Z") is not None else "-"
+            span = (f"{r['error_min_pct']:+.1f} to {r['error_max_pct']:+.1f} %"
+                    if r.get("members", 1) > 1 else "-")
             lines.append(
                 f"| {r['d']:g} | {r['H']:g} | {z} | {r['lab']:.3f} | {r['sph']:.3f} | "
-                f"{r['error_pct']:+.1f} % | {r['earlier_sph']:.3f} | {r['dp']:.4f} | "
+                f"{r['error_pct']:+.1f} % | {span} | {r['earlier_sph']:.3f} | {r['dp']:.4f} | "
                 f"{r['n_particles']} | {r['wall_time_s']:.0f} | "
                 f"{r.get('leaked_L_per_m', float('nan')):.2f} |")
         lines.append("")
@@ -254,7 +322,13 @@ def write_outputs(records: Sequence[dict[str, Any]], out_dir: str | os.PathLike[
         ax.plot(x, [r["lab"] for r in rs], "ko", label="laboratory (Baldock et al. 2012)")
         ax.plot(x, [r["earlier_sph"] for r in rs], "s", mfc="none", color="tab:gray",
                 label="earlier SPH study")
-        ax.plot(x, [r["sph"] for r in rs], "^", color="tab:blue", label="overtop")
+        sph = np.array([r["sph"] for r in rs])
+        lo = np.array([min(r.get("member_sph", [r["sph"]])) for r in rs])
+        hi = np.array([max(r.get("member_sph", [r["sph"]])) for r in rs])
+        members = max(r.get("members", 1) for r in rs)
+        label = "overtop" + (f" (median, range of {members} members)" if members > 1 else "")
+        ax.errorbar(x, sph, yerr=[sph - lo, hi - sph], fmt="^", color="tab:blue", capsize=3,
+                    label=label)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
         ax.set_title(f"Baldock et al. (2012) {kind}, 1:9.31 beach")
