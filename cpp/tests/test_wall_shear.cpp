@@ -1,6 +1,8 @@
 // Wall function (boundaries/wall_shear.hpp): the law of the wall it solves, and the force it
-// puts on the fluid: the wall's shear stress times its wetted length, whatever the spacing.
+// puts on the fluid: the wall's shear stress times its wetted length, whatever the spacing and
+// the number of threads.
 #include <doctest/doctest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <vector>
@@ -77,8 +79,20 @@ TEST_CASE("wall function: the force on a sheet flow is tau times the wetted leng
       CellList cells(-0.1, 0.6, -0.1, 0.2, 2.0 * h);
       const auto order = cells.bin(P.x, P.y);
       P.permute(std::vector<std::size_t>(order.begin(), order.end()));
-      P.ax.assign(P.size(), 0.0f), P.ay.assign(P.size(), 0.0f);
-      shear.apply(P, cells);
+      // The same accelerations, to the bit, on 1, 2 and 3 threads (the wall is shared out in
+      // blocks whose additions are made in the serial order).
+      std::vector<float> ax1, ay1;
+      const int default_threads = omp_get_max_threads();
+      for (const int threads : {1, 2, 3}) {
+        omp_set_num_threads(threads);
+        P.ax.assign(P.size(), 0.0f), P.ay.assign(P.size(), 0.0f);
+        shear.apply(P, cells);
+        if (threads == 1) ax1 = P.ax, ay1 = P.ay;
+        CAPTURE(threads);
+        CHECK(P.ax == ax1);
+        CHECK(P.ay == ay1);
+      }
+      omp_set_num_threads(default_threads);
       double fx = 0.0, fy = 0.0;
       for (std::size_t i = 0; i < P.size(); ++i)
         if (P.is_fluid(i)) fx += kRho0 * dp * dp * P.ax[i], fy += kRho0 * dp * dp * P.ay[i];

@@ -37,7 +37,8 @@ class WallShear {
             std::int32_t first_id, const std::vector<float>& offset_x,
             const std::vector<float>& offset_y);
 
-  /// Adds the shear accelerations to P.ax, P.ay of the fluid particles (after the pair loop).
+  /// Adds the shear accelerations to P.ax, P.ay of the fluid particles (after the pair loop), on
+  /// all threads, with the same result on any number of them.
   void apply(Particles& P, const CellList& cells, int reach = 1);
 
   /// u* (m/s) for the tangential speed u_t (m/s) at distance y (m) from the wall.
@@ -52,8 +53,12 @@ class WallShear {
   double h_, dp_, rho0_, nu_, roughness_;
   std::int32_t first_id_;
   std::vector<float> offset_x_, offset_y_;  // by id - first_id; 0 for deeper particles
-  std::vector<std::uint32_t> near_;         // scratch: fluid particles near one ghost node
-  std::vector<float> weight_;
+  /// One acceleration (m/s2) that a wall segment's shear adds to fluid particle j.
+  struct Push {
+    std::uint32_t j;
+    float ax, ay;
+  };
+  std::vector<std::vector<Push>> pushes_;  // per thread: the accelerations of its wall block
 };
 
 }  // namespace boundaries
