@@ -146,7 +146,9 @@ def test_an_ensemble_reports_its_median_and_range(tmp_path: Path) -> None:
     broken = dict(group[1])
     del broken["error_pct"]
     broken["status"] = "failed: diverged"
-    assert combine_members([group[0], broken])["status"] == "failed: diverged"
+    failed = combine_members([group[0], broken])
+    assert failed["status"] == "failed: diverged" and "error_pct" not in failed
+    assert failed["failed_cases"] == [broken["case"]]
     s = summarise([r], "overtopping")
     assert s["median_member_range_pct"] == pytest.approx(40.0) and s["members"] == 3
     write_outputs([r], tmp_path)

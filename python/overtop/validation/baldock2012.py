@@ -208,12 +208,17 @@ def combine_members(group: Sequence[dict[str, Any]]) -> dict[str, Any]:
     The measured values are the members' medians (`MEDIAN_FIELDS`; the error is the median's),
     `member_sph` lists the members' values and `error_min_pct`/`error_max_pct` their range;
     `ensemble_wall_time_s` is the members' total. With one member the record is that run's,
-    with the same added fields. A row with a failed member keeps the failure's status.
+    with the same added fields. A row with a failed member has no value (no `sph`, no
+    `error_pct`) and that member's status.
     """
     first = dict(group[0])
     failed = [g for g in group if "error_pct" not in g]
     if failed:
-        return {**first, "status": failed[0]["status"], "members": len(group)}
+        # the row has no ensemble value: it is reported (and the command exits) as failed
+        for key in ("sph", "error_pct"):
+            first.pop(key, None)
+        return {**first, "status": failed[0]["status"], "members": len(group),
+                "failed_cases": [g["case"] for g in failed]}
     lab = first["lab"]
     values = [g["sph"] for g in group]
     first.update({k: float(np.median([g[k] for g in group])) for k in MEDIAN_FIELDS
