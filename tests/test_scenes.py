@@ -10,7 +10,7 @@ import overtop
 import pytest
 from overtop.scenes import resolution_dp, solitary_beach, solitary_geometry
 from overtop.validation import build_cases, load_rows, summarise, write_outputs
-from overtop.validation.baldock2012 import TAN_BETA, combine_members
+from overtop.validation.baldock2012 import TAN_BETA, Row, combine_members
 
 
 def test_every_laboratory_row_gives_a_valid_scene() -> None:
@@ -119,10 +119,10 @@ def test_ensemble_members_shift_the_wave_by_a_fraction_of_a_spacing() -> None:
                        crest_shift=0.005, generation="piston")
 
 
-def _member(row: object, v: float, wall: float) -> dict:
-    lab = row.lab  # type: ignore[attr-defined]
-    return {"kind": row.kind, "d": row.d, "H": row.H, "Z": row.Z,  # type: ignore[attr-defined]
-            "lab": lab, "earlier_sph": row.earlier_sph, "sph": v,  # type: ignore[attr-defined]
+def _member(row: Row, v: float, wall: float) -> dict:
+    lab = row.lab
+    return {"kind": row.kind, "d": row.d, "H": row.H, "Z": row.Z,
+            "lab": lab, "earlier_sph": row.earlier_sph, "sph": v,
             "V_L_per_m": v, "error_pct": 100 * (v - lab) / lab, "dp": 0.014,
             "n_particles": 100, "earlier_error_pct": 0.0, "wall_time_s": wall,
             "case": f"c{v}", "status": "complete"}

@@ -62,13 +62,14 @@ void WallShear::apply_with(WallShear& s, Particles& P, const CellList& cells, in
   // afterwards: the same additions in the same order as a serial loop over the wall, so the
   // result does not depend on the number of threads.
   const auto threads = static_cast<std::size_t>(omp_get_max_threads());
-  if (s.pushes_.size() < threads) s.pushes_.resize(threads);
-  for (std::vector<Push>& list : s.pushes_) list.clear();
+  if (s.scratch_.size() < threads) s.scratch_.resize(threads);
+  for (Scratch& sc : s.scratch_) sc.pushes.clear();
 #pragma omp parallel
   {
-    std::vector<Push>& out = s.pushes_[static_cast<std::size_t>(omp_get_thread_num())];
-    std::vector<std::uint32_t> near;
-    std::vector<double> weight;
+    Scratch& sc = s.scratch_[static_cast<std::size_t>(omp_get_thread_num())];
+    std::vector<Push>& out = sc.pushes;
+    std::vector<std::uint32_t>& near = sc.near;
+    std::vector<double>& weight = sc.weight;
 #pragma omp for schedule(static)
     for (std::ptrdiff_t sb = 0; sb < n; ++sb) {
       const auto b = static_cast<std::size_t>(sb);
@@ -110,8 +111,8 @@ void WallShear::apply_with(WallShear& s, Particles& P, const CellList& cells, in
       }
     }
   }
-  for (const std::vector<Push>& list : s.pushes_)
-    for (const Push& q : list) P.ax[q.j] += q.ax, P.ay[q.j] += q.ay;
+  for (const Scratch& sc : s.scratch_)
+    for (const Push& q : sc.pushes) P.ax[q.j] += q.ax, P.ay[q.j] += q.ay;
 }
 
 }  // namespace overtop::boundaries

@@ -58,7 +58,14 @@ class WallShear {
     std::uint32_t j;
     float ax, ay;
   };
-  std::vector<std::vector<Push>> pushes_;  // per thread: the accelerations of its wall block
+  /// Per thread, kept between steps: the accelerations of its wall block, and the fluid
+  /// particles near one ghost node with their kernel weights.
+  struct Scratch {
+    std::vector<Push> pushes;
+    std::vector<std::uint32_t> near;
+    std::vector<double> weight;
+  };
+  std::vector<Scratch> scratch_;
 };
 
 }  // namespace boundaries

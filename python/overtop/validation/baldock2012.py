@@ -98,6 +98,11 @@ def build_cases(
     return cases
 
 
+def _error_pct(value: float, lab: float) -> float:
+    """Signed error (%) of a value against the laboratory's."""
+    return 100.0 * (value - lab) / lab
+
+
 def _leaked(run: Any, case: dict[str, Any]) -> float:
     """Water (L per m) that left the domain through its floor in front of the crest section:
     through the beach, not over it (none should; a wall model that leaks shows it here)."""
@@ -148,8 +153,8 @@ def _run_one(args: tuple[Row, dict[str, Any], str]) -> dict[str, Any]:
         )
         sph = record["R_over_d"] if row.kind == "runup" else record["V_L_per_m"]
         record["sph"] = sph
-        record["error_pct"] = 100.0 * (sph - row.lab) / row.lab
-        record["earlier_error_pct"] = 100.0 * (row.earlier_sph - row.lab) / row.lab
+        record["error_pct"] = _error_pct(sph, row.lab)
+        record["earlier_error_pct"] = _error_pct(row.earlier_sph, row.lab)
     except SimulationError as e:
         record.update(status=f"failed: {e}", wall_time_s=time.perf_counter() - t0)
     tmp = record_path.with_suffix(".json.tmp")
@@ -223,9 +228,9 @@ def combine_members(group: Sequence[dict[str, Any]]) -> dict[str, Any]:
     values = [g["sph"] for g in group]
     first.update({k: float(np.median([g[k] for g in group])) for k in MEDIAN_FIELDS
                   if all(isinstance(g.get(k), (int, float)) for g in group)})
-    errors = [100.0 * (v - lab) / lab for v in values]
+    errors = [_error_pct(v, lab) for v in values]
     first.update(
-        members=len(group), member_sph=values, error_pct=100.0 * (first["sph"] - lab) / lab,
+        members=len(group), member_sph=values, error_pct=_error_pct(first["sph"], lab),
         error_min_pct=min(errors), error_max_pct=max(errors),
         ensemble_wall_time_s=float(sum(g["wall_time_s"] for g in group)),
         member_cases=[g["case"] for g in group],
