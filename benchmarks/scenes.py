@@ -4,6 +4,9 @@ dam_break(n): the demo dam break (a 0.4 m x 0.3 m column in a 1.6 m tank with a 
     dp chosen so that fluid + wall particles come to about n.
 beach(n): the solitary-wave beach of Baldock, Peiris & Hogg (2012) (d = 0.26 m, H = 0.061 m,
     tan beta = 0.1074) from overtop.scenes.solitary_beach, dp chosen for about n particles.
+beach_sps(n): the same beach with laminar viscosity + SPS turbulence (Dalrymple & Rogers 2006)
+    instead of artificial viscosity: what the SPS model's velocity-gradient pass and stress term
+    cost per particle-step.
 
 Both use the numerics of the performance bars: symplectic, Wendland C2, DBC walls (3 layers),
 Fourtakas density diffusion, artificial viscosity; h = coefh sqrt(2) dp with coefh given
@@ -92,14 +95,18 @@ def dam_break(n: int, coefh: float = COEFH_DAM, end_time: float = 1.0) -> dict[s
     }
 
 
-def beach(n: int, coefh: float = COEFH_FLUME, end_time: float = 1.0) -> dict[str, Any]:
+def beach(n: int, coefh: float = COEFH_FLUME, end_time: float = 1.0,
+          viscosity: dict[str, Any] | None = None) -> dict[str, Any]:
     """Baldock et al. (2012) solitary wave on a 1:9.31 beach with about n particles."""
     from overtop.scenes import solitary_beach
 
+    numerics = dict(NUMERICS, coefh=coefh, **({"viscosity": viscosity} if viscosity else {}))
+    name = f"bench_beach_{n}" if viscosity is None else f"bench_beach_sps_{n}"
+
     def make(dp: float) -> dict[str, Any]:
         return solitary_beach(depth=0.26, height=0.061, tan_beta=0.1074, resolution=dp,
-                              name=f"bench_beach_{n}", numerics=dict(NUMERICS, coefh=coefh),
-                              end_time=end_time, output_interval=end_time)
+                              name=name, numerics=numerics, end_time=end_time,
+                              output_interval=end_time)
 
     # Fluid area and wall length from a coarse probe: n(dp) = A / dp^2 + 3 L / dp.
     probe = make(0.01)
@@ -113,4 +120,9 @@ def beach(n: int, coefh: float = COEFH_FLUME, end_time: float = 1.0) -> dict[str
     return case
 
 
-SCENES = {"dam_break": dam_break, "beach": beach}
+def beach_sps(n: int) -> dict[str, Any]:
+    """The beach with laminar viscosity + SPS turbulence instead of artificial viscosity."""
+    return beach(n, viscosity={"scheme": "laminar+sps"})
+
+
+SCENES = {"dam_break": dam_break, "beach": beach, "beach_sps": beach_sps}
