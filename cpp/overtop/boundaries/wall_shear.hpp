@@ -58,12 +58,10 @@ class WallShear {
     std::uint32_t j;
     float ax, ay;
   };
-  /// Per block of particle indices (kBlock of them), kept between steps: the accelerations its
-  /// wall particles add, in index order.
-  std::vector<std::vector<Push>> pushes_;
-  /// Per thread, kept between steps: the fluid particles near one ghost node with their kernel
-  /// weights.
+  /// Per thread, kept between steps: the accelerations of its wall block, and the fluid
+  /// particles near one ghost node with their kernel weights.
   struct Scratch {
+    std::vector<Push> pushes;
     std::vector<std::uint32_t> near;
     std::vector<double> weight;
   };
