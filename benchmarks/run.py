@@ -10,6 +10,7 @@ the commit, CPU model, compiler, build flags and the load average. Times are wal
     python3 benchmarks/run.py --quick           # only ~25k, 1 and 2 threads
     python3 benchmarks/run.py --scaling         # only the beach from 10k to 2M, 2 threads
     python3 benchmarks/run.py --phases          # time split by phase (perf cpu-clock samples)
+    python3 benchmarks/run.py --quick --scenes beach beach_sps   # what the SPS model costs
     python3 benchmarks/run.py --callgrind       # instructions per particle-step, 1 thread, by
                                                 # phase (deterministic: for before/after)
     python3 benchmarks/run.py --exe old=/tmp/a/overtop-run --exe new=/tmp/b/overtop-run --quick
@@ -297,7 +298,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--phases", action="store_true", help="only the phase split (perf)")
     ap.add_argument("--callgrind", action="store_true", help="only instruction counts (1 thread)")
     ap.add_argument("--sizes", type=int, nargs="*", help="particle counts (override)")
-    ap.add_argument("--scenes", nargs="*", default=["dam_break", "beach"])
+    ap.add_argument("--scenes", nargs="*", default=["dam_break", "beach"],
+                    choices=sorted(scenes.SCENES),
+                    help="benchmarks/scenes.py; beach_sps: the beach with laminar+SPS viscosity")
     ap.add_argument("--threads", type=int, nargs="*", default=[1, 2])
     ap.add_argument("--steps", type=int, default=300)
     ap.add_argument("--repeats", type=int, default=5)
