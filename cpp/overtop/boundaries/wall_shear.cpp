@@ -69,7 +69,7 @@ void WallShear::apply_with(WallShear& s, Particles& P, const CellList& cells, in
     Scratch& sc = s.scratch_[static_cast<std::size_t>(omp_get_thread_num())];
     std::vector<Push>& out = sc.pushes;
     std::vector<std::uint32_t>& near = sc.near;
-    std::vector<double>& weight = sc.weight;
+    std::vector<float>& weight = sc.weight;
 #pragma omp for schedule(static)
     for (std::ptrdiff_t sb = 0; sb < n; ++sb) {
       const auto b = static_cast<std::size_t>(sb);
@@ -89,7 +89,7 @@ void WallShear::apply_with(WallShear& s, Particles& P, const CellList& cells, in
           nearest2 = std::min(nearest2, r2);
           const double w = kernel.W(static_cast<float>(std::sqrt(r2))) * mass / P.rho[j];
           near.push_back(static_cast<std::uint32_t>(j));
-          weight.push_back(static_cast<double>(static_cast<float>(w)));
+          weight.push_back(static_cast<float>(w));
           sw += w, su += w * P.u[j], sv += w * P.v[j];
         }
       });

@@ -63,7 +63,7 @@ class WallShear {
   struct Scratch {
     std::vector<Push> pushes;
     std::vector<std::uint32_t> near;
-    std::vector<double> weight;
+    std::vector<float> weight;  // W V of each, rounded to float
   };
   std::vector<Scratch> scratch_;
 };
