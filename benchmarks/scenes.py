@@ -100,9 +100,11 @@ def beach(n: int, coefh: float = COEFH_FLUME, end_time: float = 1.0,
     """Baldock et al. (2012) solitary wave on a 1:9.31 beach with about n particles."""
     from overtop.scenes import solitary_beach
 
-    numerics = dict(NUMERICS, coefh=coefh, **({"viscosity": viscosity} if viscosity else {}))
-    name = f"bench_beach_{n}" if viscosity is None else \
-        f"bench_beach_{viscosity['scheme'].replace('+', '_')}_{n}"
+    numerics = dict(NUMERICS, coefh=coefh)
+    name = f"bench_beach_{n}"
+    if viscosity is not None:
+        numerics["viscosity"] = viscosity
+        name = f"bench_beach_{viscosity['scheme'].replace('+', '_')}_{n}"
 
     def make(dp: float) -> dict[str, Any]:
         return solitary_beach(depth=0.26, height=0.061, tan_beta=0.1074, resolution=dp,

@@ -240,3 +240,12 @@ def test_validation_command_rejects_bad_flags(tmp_path: Path) -> None:
     with pytest.raises(SystemExit, match="--rows 'a,b'"):
         main(["validation", "baldock2012", "--rows", "a,b", "-o", str(tmp_path)])
     assert not any(tmp_path.iterdir())
+
+
+def test_find_row_looks_a_laboratory_row_up_by_depth_and_height() -> None:
+    from overtop.validation.baldock2012 import find_row
+
+    row = find_row("runup", 0.26, 0.083)
+    assert row is not None and row.kind == "runup" and (row.d, row.H) == (0.26, 0.083)
+    assert find_row("runup", 0.26, 0.084) is None
+    assert find_row("overtopping", 0.21, 0.029).Z == 0.062  # type: ignore[union-attr]

@@ -32,12 +32,10 @@ TAN_BETA = 0.1074  # Baldock et al. (2012): 1:9.31
 
 def lab_runup(depth: float, height: float) -> float | None:
     """R/d of the laboratory row with this d and H, if there is one."""
-    from overtop.validation.baldock2012 import load_rows
+    from overtop.validation.baldock2012 import find_row
 
-    for r in load_rows("runup"):
-        if abs(r.d - depth) < 1e-9 and abs(r.H - height) < 1e-9:
-            return r.lab
-    return None
+    row = find_row("runup", depth, height)
+    return None if row is None else row.lab
 
 
 def timed_run(case: dict[str, Any], path: Path) -> tuple[Any, float]:

@@ -15,7 +15,6 @@ Compare the x = 0 column with the `H_toe` of the same row on the beach (the camp
 from __future__ import annotations
 
 import argparse
-import copy
 import os
 import sys
 import tempfile
@@ -34,14 +33,13 @@ GAUGE_BEYOND = 0.9  # m: a gauge past the toe's x
 
 def flat_bed_case(depth: float, height: float, dp: float, threads: int) -> dict[str, Any]:
     """The template case of run-up row (depth, height) with a flat bed instead of the slope."""
-    from overtop.validation.baldock2012 import build_cases, load_rows
+    from overtop.validation.baldock2012 import build_cases, find_row
+    from overtop.waves import celerity
 
-    rows = [r for r in load_rows("runup")
-            if abs(r.d - depth) < 1e-9 and abs(r.H - height) < 1e-9]
-    if not rows:
+    row = find_row("runup", depth, height)
+    if row is None:
         raise SystemExit(f"--depth {depth} --height {height}: not a row of baldock2012_runup.csv")
-    (case,) = build_cases(rows, dp, threads=threads)
-    c = copy.deepcopy(case)
+    (c,) = build_cases([row], dp, threads=threads)
     end_wall, bed_start = c["wall"][0]["points"][:2]
     c["wall"][0]["points"] = [end_wall, bed_start, [FLAT_END, 0.0], [FLAT_END, end_wall[1]]]
     c["fluid"]["region"][0]["x"] = [bed_start[0], FLAT_END]
@@ -51,7 +49,7 @@ def flat_bed_case(depth: float, height: float, dp: float, threads: int) -> dict[
     c["measure"]["gauges"] = [*c["measure"]["gauges"], GAUGE_BEYOND]
     # until the crest has passed the last gauge
     c["run"]["end_time"] = round((abs(c["wave"]["crest_x"]) + GAUGE_BEYOND + 0.3)
-                                 / np.sqrt(9.81 * (depth + height)), 3)
+                                 / celerity(height, depth), 3)
     c["run"]["output_interval"] = c["run"]["end_time"]
     c["case"]["name"] = f"flat_bed_d{depth:g}_H{height:g}"
     return c

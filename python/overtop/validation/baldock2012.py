@@ -72,6 +72,15 @@ def load_rows(kind: str) -> list[Row]:
     raise ValueError(f"kind: expected one of {KINDS}, got {kind!r}")
 
 
+def find_row(kind: str, depth: float, height: float) -> Row | None:
+    """The laboratory row of one kind with this d and H (m), if there is one (the first, for
+    overtopping rows, which are keyed by d and H too)."""
+    for r in load_rows(kind):
+        if abs(r.d - depth) < 1e-9 and abs(r.H - height) < 1e-9:
+            return r
+    return None
+
+
 def build_cases(
     rows: Sequence[Row], resolution: str | float, numerics: dict[str, Any] | None = None,
     threads: int = 0, member: int = 0, members: int = 1,
