@@ -11,6 +11,7 @@ import pytest
 from overtop.scenes import resolution_dp, solitary_beach, solitary_geometry
 from overtop.validation import build_cases, load_rows, summarise, write_outputs
 from overtop.validation.baldock2012 import TAN_BETA, Row, combine_members
+from overtop.waves import ExactSolitaryWave
 
 
 def test_every_laboratory_row_gives_a_valid_scene() -> None:
@@ -37,6 +38,21 @@ def test_scene_sizes_follow_the_wave() -> None:
     info = overtop.describe(solitary_beach(depth=d, height=H, tan_beta=TAN_BETA,
                                            resolution="coarse"))
     assert info["wave_depth"] == pytest.approx(d)
+
+
+def test_scene_with_the_exact_wave() -> None:
+    """theory="exact": the crest where the exact wave's front is at 2 % of H at the toe (closer
+    than the Rayleigh shape's for a large wave, which is longer), and no piston with it."""
+    d, H = 0.26, 0.155
+    exact = ExactSolitaryWave(H, d)
+    geo = solitary_geometry(d, H, TAN_BETA, theory="exact")
+    assert float(exact.eta(geo.crest_x)) == pytest.approx(0.02 * H, rel=1e-9)
+    assert geo.crest_x > solitary_geometry(d, H, TAN_BETA, theory="rayleigh").crest_x
+    case = solitary_beach(depth=d, height=H, tan_beta=TAN_BETA, resolution=0.026, theory="exact")
+    assert case["wave"]["theory"] == "exact"
+    assert overtop.describe(case)["n_particles"] > 0
+    with pytest.raises(ValueError, match="theory"):
+        solitary_beach(depth=d, height=H, tan_beta=TAN_BETA, generation="piston", theory="exact")
 
 
 def test_piston_generation_puts_the_paddle_at_the_end_of_the_flat_flume() -> None:

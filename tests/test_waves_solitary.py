@@ -18,7 +18,15 @@ import numpy as np
 import overtop
 import pytest
 from overtop.results import MOVING
-from overtop.waves import SolitaryWave, calibrate_height, celerity, gauge_crest, wave_number
+from overtop.waves import (
+    ExactSolitaryWave,
+    SolitaryWave,
+    calibrate_height,
+    celerity,
+    gauge_crest,
+    solitary_wave,
+    wave_number,
+)
 
 RHO0, G = 1000.0, 9.81
 CASES = Path(__file__).resolve().parent.parent / "cases" / "validation"
@@ -117,6 +125,68 @@ def test_initial_wave_volume(name: str) -> None:
     assert (n_wave - n_still) * dp**2 == pytest.approx(volume, rel=0.01)
 
 
+def test_exact_wave_against_grimshaw_and_its_own_mass_flux() -> None:
+    """The exact wave (Clamond & Dutykh 2013): its celerity within 2 eps^4 of Grimshaw's (1971)
+    third order c^2/(g d) = 1 + eps - eps^2/20 - 3 eps^3/70 (shared/reference/waves.md 1.3),
+    the mass flux c eta of a permanent form over the depth, and vectorised calls."""
+    d = 0.26
+    for eps in (0.05, 0.1, 0.2):
+        w = ExactSolitaryWave(eps * d, d)
+        grimshaw = math.sqrt(1 + eps - eps**2 / 20 - 3 * eps**3 / 70)
+        assert w.froude == pytest.approx(grimshaw, rel=2 * eps**4)
+    w = ExactSolitaryWave(0.6 * d, d)
+    assert w.eta(0.0) == pytest.approx(0.6 * d, rel=1e-12)
+    assert w.eta(w.half_length(0.02)) == pytest.approx(0.02 * 0.6 * d, rel=1e-9)
+    for x in (0.0, 0.5 * d, 2.0 * d):
+        z = np.linspace(0.0, d + float(w.eta(x)), 801)
+        u, _, _ = w.kinematics(x, z)
+        assert float(np.trapezoid(u, z)) == pytest.approx(w.c * float(w.eta(x)), rel=1e-5)
+    u, v, p = w.kinematics(np.zeros((2, 3)), 0.5 * d)
+    assert u.shape == v.shape == p.shape == (2, 3)
+    # narrower, and with less water, than the Rayleigh shape of the same height
+    assert w.volume < 0.9 * SolitaryWave(0.6 * d, d).volume
+    assert isinstance(solitary_wave(0.1, d, theory="exact"), ExactSolitaryWave)
+    with pytest.raises(ValueError, match="wave.height"):
+        ExactSolitaryWave(0.8 * d, d)
+    with pytest.raises(ValueError, match="wave.theory"):
+        solitary_wave(0.1, d, theory="kdv")
+
+
+def test_initial_condition_fields_exact(tmp_path: Path) -> None:
+    """wave.theory = "exact": the particles start with the exact wave's velocities at their
+    positions, its pressure (hydrostatic under the local surface plus the excess) through the
+    Tait law, and the fill follows its surface."""
+    case = load("solitary_flat_eps03.toml")
+    case["wave"]["theory"] = "exact"
+    case["run"].update(end_time=1e-4, output_interval=1e-4)
+    run = overtop.simulate(case, output=tmp_path / "ic.h5", threads=1)
+    s = run.snapshot(0)
+    f = s.fluid
+    w = case["wave"]
+    d, dp = case["fluid"]["region"][0]["level"], case["resolution"]["dp"]
+    wave = ExactSolitaryWave(w["height"], d)
+    x, y = s.x[f], s.y[f]
+    xi = x - w["crest_x"]
+    u, v, p_excess = wave.kinematics(xi, y)
+    scale = wave.c * w["height"] / d
+    assert np.abs(s.u[f] - u).max() < 1e-5 * scale
+    assert np.abs(s.v[f] - v).max() < 1e-5 * scale
+    p_exact = RHO0 * (G * (d + wave.eta(xi) - y) + p_excess)
+    assert np.abs(s.p[f] - p_exact).max() < 1e-3 * RHO0 * G * d
+    assert p_excess.min() < -0.01 * G * d  # under the crest: below hydrostatic
+    columns = np.unique(np.round(x / dp, 6))
+    top = np.array([y[np.round(x / dp, 6) == c].max() for c in columns])
+    surface = d + wave.eta(columns * dp - w["crest_x"])
+    assert np.all(top < surface) and np.all(top > surface - dp)
+
+
+def test_exact_wave_is_for_the_initial_condition_only() -> None:
+    case = load("piston_solitary.toml")
+    case["wave"]["theory"] = "exact"
+    with pytest.raises(overtop.CaseError, match=r'^wave.theory: "exact" is for method'):
+        overtop.validate(case)
+
+
 # ---------------------------------------------------------------------------------------------
 # flat-bed propagation of a directly initialised wave
 # ---------------------------------------------------------------------------------------------
@@ -131,7 +201,7 @@ def crest_speed_and_decay(run: overtop.Run, case: dict) -> dict[str, float]:
     g0, g2, g10 = case["measure"]["gauges"]
     c2, c10 = gauge_crest(run, g2), gauge_crest(run, g10)
     assert c2.passed and c10.passed
-    c_theory = celerity(w["height"], d)
+    c_theory = solitary_wave(w["height"], d, theory=w.get("theory", "rayleigh")).c
     return {
         "celerity_error": (g10 - g2) / (c10.time - c2.time) / c_theory - 1.0,
         "height_2d": c2.height / w["height"],
@@ -141,11 +211,14 @@ def crest_speed_and_decay(run: overtop.Run, case: dict) -> dict[str, float]:
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", ["solitary_flat_eps01.toml", "solitary_flat_eps03.toml"])
-def test_flat_bed_celerity_and_height(tmp_path: Path, name: str) -> None:
-    """Celerity within 2 % of sqrt(g (d + H)); crest height after 10 d of travel within 5 % of the
-    requested H, and no particle lost."""
+@pytest.mark.parametrize(("name", "theory"), [("solitary_flat_eps01.toml", "rayleigh"),
+                                              ("solitary_flat_eps03.toml", "rayleigh"),
+                                              ("solitary_flat_eps03.toml", "exact")])
+def test_flat_bed_celerity_and_height(tmp_path: Path, name: str, theory: str) -> None:
+    """Celerity within 2 % of the theory's (sqrt(g (d + H)) for the sech^2 shapes); crest height
+    after 10 d of travel within 5 % of the requested H, and no particle lost."""
     case = load(name)
+    case["wave"]["theory"] = theory
     run = overtop.simulate(case, output=tmp_path / "flat.h5", threads=1)
     assert run.complete
     m = crest_speed_and_decay(run, case)

@@ -31,8 +31,10 @@ FLAT_END = 3.0  # m: where the flat bed ends (the toe is at x = 0)
 GAUGE_BEYOND = 0.9  # m: a gauge past the toe's x
 
 
-def flat_bed_case(depth: float, height: float, dp: float, threads: int) -> dict[str, Any]:
-    """The template case of run-up row (depth, height) with a flat bed instead of the slope."""
+def flat_bed_case(depth: float, height: float, dp: float, threads: int,
+                  theory: str | None = None) -> dict[str, Any]:
+    """The template case of run-up row (depth, height) with a flat bed instead of the slope;
+    ``theory`` replaces the template's wave.theory when given."""
     from overtop.validation.baldock2012 import build_cases, find_row
     from overtop.waves import celerity
 
@@ -46,6 +48,8 @@ def flat_bed_case(depth: float, height: float, dp: float, threads: int) -> dict[
     c["domain"]["x"] = [c["domain"]["x"][0], FLAT_END + 4 * dp]
     c["domain"]["y"] = [c["domain"]["y"][0], depth + 3 * height + 4 * dp]
     c["measure"].pop("runup")  # no slope to measure on
+    if theory is not None:
+        c["wave"]["theory"] = theory
     c["measure"]["gauges"] = [*c["measure"]["gauges"], GAUGE_BEYOND]
     # until the crest has passed the last gauge
     c["run"]["end_time"] = round((abs(c["wave"]["crest_x"]) + GAUGE_BEYOND + 0.3)
@@ -61,17 +65,20 @@ def main() -> None:
     ap.add_argument("--height", type=float, required=True, help="wave height H, m")
     ap.add_argument("--dp", type=float, default=0.014, help="particle spacing, m")
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--theory", choices=("rayleigh", "boussinesq", "exact"),
+                    help="wave.theory instead of the template's")
     a = ap.parse_args()
     import overtop
 
-    case = flat_bed_case(a.depth, a.height, a.dp, a.threads)
+    case = flat_bed_case(a.depth, a.height, a.dp, a.threads, a.theory)
     load = os.getloadavg()[0]
     with tempfile.TemporaryDirectory() as tmp:
         run = overtop.simulate(case, output=Path(tmp) / "flat.h5")
         crest = np.nanmax(run.series["gauge_eta"], axis=0)
     gauges = case["measure"]["gauges"]
     lines = [
-        f"\n## d = {a.depth:g} m, H = {a.height:g} m, dp = {a.dp:g} m — {provenance.commit()}\n",
+        f"\n## d = {a.depth:g} m, H = {a.height:g} m, dp = {a.dp:g} m, wave.theory "
+        f"{case['wave']['theory']} — {provenance.commit()}\n",
         f"- machine: {provenance.machine()}; load average {load:.2f}; status: {run.status}",
         "",
         "| gauge x (m) | " + " | ".join(f"{x:.3f}" for x in gauges) + " |",

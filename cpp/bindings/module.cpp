@@ -11,4 +11,5 @@ PYBIND11_MODULE(_core, m) {
   m.attr("__engine_hash__") = overtop::engine_source_hash();
   overtop::bindings::add_case_bindings(m);
   overtop::bindings::add_simulation_bindings(m);
+  overtop::bindings::add_wave_bindings(m);
 }

@@ -8,6 +8,9 @@ import sys
 from collections.abc import Sequence
 from typing import Any
 
+from .scenes import BEACH_WAVE_THEORY
+from .waves.solitary import ALL_THEORIES
+
 
 def _cmd_run(args: argparse.Namespace) -> int:
     from . import simulate
@@ -91,7 +94,7 @@ def _cmd_validation(args: argparse.Namespace) -> int:
                          "(runs per row)")
     records = run_validation(kinds, resolution, args.output, jobs=args.jobs,
                              threads=args.threads, rows=rows, numerics=numerics or None,
-                             members=args.members)
+                             members=args.members, theory=args.wave_theory)
     for path in write_outputs(records, args.output):
         print(path)
     for kind in kinds:
@@ -147,6 +150,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--numerics", action="append", metavar="KEY=VALUE",
                    help="a [numerics] setting for every case, e.g. coefsound=10 or boundary=mdbc "
                         "(repeatable; the case files' checks apply)")
+    p.add_argument("--wave-theory", choices=ALL_THEORIES,
+                   help="the wave.theory of every case instead of the template's "
+                        f"({BEACH_WAVE_THEORY!r})")
     p.set_defaults(func=_cmd_validation)
 
     for module in ("formulas_cli", "sweep.cli", "report.cli"):

@@ -15,7 +15,7 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-from .waves.solitary import SolitaryWave
+from .waves.solitary import SolitaryWave, solitary_wave
 
 G = 9.81  # m/s2
 
@@ -37,13 +37,15 @@ RESOLUTIONS: dict[str, tuple[float, float]] = {
 #: run-up changes by 2 % between 14 and 10 mm, where dynamic boundary particles change by 15 %.
 BEACH_NUMERICS: dict[str, Any] = {"boundary": "mdbc", "wall_friction": "log-law"}
 
+#: The template's wave.theory for the wave set in the domain (docs/waves.md).
+BEACH_WAVE_THEORY = "rayleigh"
+
 
 @dataclass(frozen=True)
 class SolitaryGeometry:
     """Derived lengths of a solitary-wave beach scene (m, s)."""
 
-    k: float  # Rayleigh wavenumber sqrt(3H / (4 d^2 (d + H))), 1/m
-    c: float  # celerity sqrt(g (d + H)), m/s
+    c: float  # celerity of the wave of that theory, m/s
     crest_x: float  # initial crest position (toe at x = 0)
     x_start: float  # left end wall
     x_top: float  # end of the slope (crest edge when truncated)
@@ -69,12 +71,14 @@ def resolution_dp(resolution: str | float, depth: float, height: float) -> float
 
 
 def solitary_geometry(
-    depth: float, height: float, tan_beta: float, freeboard: float | None = None
+    depth: float, height: float, tan_beta: float, freeboard: float | None = None,
+    theory: str = BEACH_WAVE_THEORY,
 ) -> SolitaryGeometry:
-    """Sizes the scene from the wave and the beach.
+    """Sizes the scene from the wave (of wave.theory ``theory``) and the beach.
 
     The crest starts where the wave's front has fallen to 2 % of H at the toe
-    (|x| = arccosh(sqrt(50)) / k), the end wall where its back has fallen to 2 % too. The slope
+    (|x| = arccosh(sqrt(50)) / k for the sech^2 shapes), the end wall where its back has fallen
+    to 2 % too. The slope
     runs to the crest (truncated beach) or to 1.3 times a run-up estimate: Synolakis (1987),
     R/d = 2.831 sqrt(cot beta) (H/d)^(5/4), capped at 2 d since it over-predicts breaking waves.
     The run ends after the front has climbed and fallen back: travel to the shoreline plus
@@ -88,9 +92,9 @@ def solitary_geometry(
         raise ValueError(f"tan_beta: must be in (0, 10), got {tan_beta!r}")
     if freeboard is not None and not freeboard > -depth:
         raise ValueError(f"freeboard: the crest must lie above the bed, got Z = {freeboard!r} m")
-    k = math.sqrt(3 * height / (4 * depth**2 * (depth + height)))
-    c = math.sqrt(G * (depth + height))
-    half = math.acosh(math.sqrt(50.0)) / k
+    wave = solitary_wave(height, depth, G, theory)
+    c = wave.c
+    half = wave.half_length(0.02)
     crest_x = -half
     x_start = crest_x - half
     r_syn = 2.831 * math.sqrt(1.0 / tan_beta) * (height / depth) ** 1.25 * depth
@@ -100,7 +104,7 @@ def solitary_geometry(
     sin_beta = tan_beta / math.sqrt(1 + tan_beta**2)
     travel = (abs(crest_x) + depth / tan_beta) / c
     uprush = math.sqrt(2 * max(runup, 0.05 * depth) / G) / sin_beta
-    return SolitaryGeometry(k, c, crest_x, x_start, x_top, y_top, runup, travel + 1.5 * uprush)
+    return SolitaryGeometry(c, crest_x, x_start, x_top, y_top, runup, travel + 1.5 * uprush)
 
 
 def solitary_beach(
@@ -118,6 +122,7 @@ def solitary_beach(
     generation: str = "initial-condition",
     flat_length: float = 10.5,
     crest_shift: float = 0.0,
+    theory: str = BEACH_WAVE_THEORY,
 ) -> dict[str, Any]:
     """Case dict: a solitary wave of height H (m) at the toe of a plane beach of slope tan_beta
     in still water of depth d (m); with a freeboard Z (m) the beach is truncated at a crest
@@ -128,6 +133,9 @@ def solitary_beach(
     trajectory) ``flat_length`` m (default 10.5 m, Baldock et al.'s flume) ahead of the toe, whose
     ``wave.height`` is the paddle's input: calibrate it at the toe gauge
     (:func:`overtop.waves.calibrate_height`) to define H there, as the laboratory does.
+
+    ``theory``: the wave.theory (``"rayleigh"``, ``"boussinesq"``; ``"exact"`` for the wave set
+    in the domain only).
 
     ``crest_shift`` (m, initial-condition only) moves the wave's initial crest shoreward and
     nothing else: a fraction of dp samples the same wave differently on the particle lattice
@@ -142,7 +150,10 @@ def solitary_beach(
             f"generation: expected 'initial-condition' or 'piston', got {generation!r}")
     if generation == "piston" and not (math.isfinite(flat_length) and flat_length > 0):
         raise ValueError(f"flat_length: must be > 0 m, got {flat_length!r}")
-    geo = solitary_geometry(depth, height, tan_beta, freeboard)
+    if theory == "exact" and generation == "piston":
+        raise ValueError("theory: 'exact' is for generation='initial-condition'; a piston follows "
+                         "Goring's trajectory of a sech^2 shape ('rayleigh' or 'boussinesq')")
+    geo = solitary_geometry(depth, height, tan_beta, freeboard, theory)
     dp = resolution_dp(resolution, depth, height)
     if not math.isfinite(crest_shift) or abs(crest_shift) > dp:
         raise ValueError(f"crest_shift: must be within one spacing (|shift| <= {dp:g} m), "
@@ -191,7 +202,7 @@ def solitary_beach(
     )
     wall_list: list[dict[str, Any]] = [
         {"name": "beach", "points": [[round(a, 6), round(b, 6)] for a, b in walls]}]
-    wave: dict[str, Any] = {"type": "solitary", "theory": "rayleigh", "height": height}
+    wave: dict[str, Any] = {"type": "solitary", "theory": theory, "height": height}
     t_end = geo.end_time
     if piston:
         wall_list.insert(0, {"name": "paddle", "motion": "piston",
@@ -200,7 +211,7 @@ def solitary_beach(
         wave["method"] = "piston"
         # the crest leaves the paddle at mid-stroke, T/2 after the start, then travels to the
         # toe; the rest as for the wave set in the domain
-        sol = SolitaryWave(height, depth, G, "rayleigh")
+        sol = SolitaryWave(height, depth, G, theory)
         t_end += 0.5 * sol.duration + (flat_length - abs(geo.crest_x)) / geo.c
     else:
         wave.update(method="initial-condition", depth=depth,

@@ -65,7 +65,7 @@ struct FluidRegionSpec {
 struct WaveSpec {
   enum class Type { None, Solitary, Regular, Irregular };
   enum class Method { InitialCondition, Piston };
-  enum class Theory { Rayleigh, Boussinesq };
+  enum class Theory { Rayleigh, Boussinesq, Exact };
   enum class Spectrum { Jonswap, PiersonMoskowitz };
   enum class Absorption { None, Active };
   Type type = Type::None;

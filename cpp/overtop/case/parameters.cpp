@@ -97,7 +97,9 @@ const std::vector<std::pair<std::string, WaveSpec::Method>>& enum_names<WaveSpec
 template <>
 const std::vector<std::pair<std::string, WaveSpec::Theory>>& enum_names<WaveSpec::Theory>() {
   static const std::vector<std::pair<std::string, WaveSpec::Theory>> names = {
-      {"rayleigh", WaveSpec::Theory::Rayleigh}, {"boussinesq", WaveSpec::Theory::Boussinesq}};
+      {"rayleigh", WaveSpec::Theory::Rayleigh},
+      {"boussinesq", WaveSpec::Theory::Boussinesq},
+      {"exact", WaveSpec::Theory::Exact}};
   return names;
 }
 

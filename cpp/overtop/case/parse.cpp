@@ -650,6 +650,10 @@ void parse_wave(const toml::table& root, Case& c) {
                                             enum_name(w.method) + "\"");
       }
       check_inside_x(c, w.crest_x, "wave.crest_x");
+    } else if (w.theory == WaveSpec::Theory::Exact) {
+      throw CaseError("wave.theory",
+                      "\"exact\" is for method = \"initial-condition\": a piston follows Goring's "
+                      "trajectory of a sech^2 shape (\"rayleigh\" or \"boussinesq\")");
     }
     return;
   }

@@ -127,7 +127,7 @@ void Simulation::build_scene() {
 
   // The incoming wave.
   std::function<double(double)> surface_offset = [](double) { return 0.0; };
-  std::unique_ptr<waves::SolitaryWave> initial_wave;
+  std::unique_ptr<waves::SolitaryProfile> initial_wave;
   const WaveSpec& w = c.wave;
   if (w.type != WaveSpec::Type::None) {
     if (std::isnan(res_.swl))
@@ -148,7 +148,7 @@ void Simulation::build_scene() {
                                          fmt(kLimitingSolitary));
     if (w.type != WaveSpec::Type::Solitary) check_steepness(w, d, c.gravity, res_.wave_length);
     if (w.method == WaveSpec::Method::InitialCondition) {
-      initial_wave = std::make_unique<waves::SolitaryWave>(w.height, d, c.gravity, w.theory);
+      initial_wave = waves::make_solitary(w.height, d, c.gravity, w.theory);
       const double half = initial_wave->half_length(0.05);
       for (const auto& r : c.fluid)
         if (r.kind == FluidRegionSpec::Kind::Level && w.crest_x - half < r.x_min)
@@ -156,7 +156,7 @@ void Simulation::build_scene() {
                           "the wave (5 % half-length " + fmt(half) +
                               " m) does not fit: the fluid starts at x = " + fmt(r.x_min) +
                               " m, so crest_x must be at least " + fmt(r.x_min + half));
-      const waves::SolitaryWave* wave = initial_wave.get();
+      const waves::SolitaryProfile* wave = initial_wave.get();
       const double xc = w.crest_x;
       surface_offset = [wave, xc](double x) { return wave->eta(x - xc); };
     } else {
@@ -183,16 +183,25 @@ void Simulation::build_scene() {
   const TaitEOS eos{c.rho0, res_.c0, nm.gamma};
   res_.B = eos.B();
 
-  // Fluid particles: hydrostatic density; the wave's velocity field where one is initialised.
+  // Fluid particles: hydrostatic density; the wave's velocity field, and its pressure beyond
+  // the hydrostatic, where one is initialised.
+  std::vector<waves::Kinematics> wave_state(initial_wave ? fluid.pos.size() : 0);
+  const auto n_wave = static_cast<std::ptrdiff_t>(wave_state.size());
+#pragma omp parallel for schedule(dynamic, 64)
+  for (std::ptrdiff_t k = 0; k < n_wave; ++k) {
+    const Vec2& p = fluid.pos[static_cast<std::size_t>(k)];
+    wave_state[static_cast<std::size_t>(k)] =
+        initial_wave->kinematics(p.x() - w.crest_x, p.y() - (res_.swl - res_.wave_depth));
+  }
   std::int32_t next_id = 0;
   for (std::size_t k = 0; k < fluid.pos.size(); ++k) {
     const Vec2& p = fluid.pos[k];
-    const double pressure = c.rho0 * c.gravity * (fluid.surface[k] - p.y());
+    double pressure = c.rho0 * c.gravity * (fluid.surface[k] - p.y());
     float u = 0.0f, v = 0.0f;
     if (initial_wave) {
-      const double xi = p.x() - w.crest_x, z = p.y() - (res_.swl - res_.wave_depth);
-      u = static_cast<float>(initial_wave->u(xi));
-      v = static_cast<float>(-z * initial_wave->dudx(xi));
+      u = static_cast<float>(wave_state[k].u);
+      v = static_cast<float>(wave_state[k].w);
+      pressure += c.rho0 * wave_state[k].p_excess;
     }
     P_.push_back(p.x(), p.y(), u, v, static_cast<float>(eos.density(pressure)), Kind::Fluid,
                  next_id++);

@@ -2,11 +2,23 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+
+#include "waves/solitary_exact.hpp"
 
 namespace overtop::waves {
 
+std::unique_ptr<SolitaryProfile> make_solitary(double height, double depth, double gravity,
+                                               WaveSpec::Theory theory) {
+  if (theory == WaveSpec::Theory::Exact)
+    return std::make_unique<ExactSolitaryWave>(height, depth, gravity);
+  return std::make_unique<SolitaryWave>(height, depth, gravity, theory);
+}
+
 SolitaryWave::SolitaryWave(double height, double depth, double gravity, WaveSpec::Theory theory)
     : H_(height), d_(depth), g_(gravity) {
+  if (theory == WaveSpec::Theory::Exact)
+    throw std::invalid_argument("SolitaryWave: the exact wave is ExactSolitaryWave");
   k_ = theory == WaveSpec::Theory::Boussinesq ? std::sqrt(3.0 * H_ / (4.0 * d_ * d_ * d_))
                                               : std::sqrt(3.0 * H_ / (4.0 * d_ * d_ * (d_ + H_)));
   c_ = std::sqrt(g_ * (d_ + H_));
@@ -26,6 +38,10 @@ double SolitaryWave::dudx(double xi) const {
   const double e = eta(xi);
   const double deta = -2.0 * k_ * e * std::tanh(k_ * xi);
   return c_ * d_ * deta / ((d_ + e) * (d_ + e));
+}
+
+Kinematics SolitaryWave::kinematics(double xi, double z) const {
+  return {u(xi), -z * dudx(xi), 0.0};
 }
 
 double SolitaryWave::half_length(double fraction) const {

@@ -83,9 +83,10 @@ def find_row(kind: str, depth: float, height: float) -> Row | None:
 
 def build_cases(
     rows: Sequence[Row], resolution: str | float, numerics: dict[str, Any] | None = None,
-    threads: int = 0, member: int = 0, members: int = 1,
+    threads: int = 0, member: int = 0, members: int = 1, theory: str | None = None,
 ) -> list[dict[str, Any]]:
-    """One case dict per row, all from the same template and physics.
+    """One case dict per row, all from the same template and physics (``theory``: the
+    wave.theory instead of the template's).
 
     Member m of an ensemble of `members` sets the wave m / members of a spacing further
     shoreward (``crest_shift``), so the members sample one wave differently on the particle
@@ -103,7 +104,8 @@ def build_cases(
             depth=r.d, height=r.H, tan_beta=TAN_BETA, freeboard=r.Z, resolution=resolution,
             numerics=numerics, threads=threads,
             name=f"{r.label}_{tag}" + (f"_m{member}" if member else ""), output_interval=0.25,
-            crest_shift=round(member / members * dp, 6)))
+            crest_shift=round(member / members * dp, 6),
+            **({"theory": theory} if theory is not None else {})))
     return cases
 
 
@@ -181,6 +183,7 @@ def run_validation(
     numerics: dict[str, Any] | None = None,
     rows: Sequence[int] | None = None,
     members: int = 1,
+    theory: str | None = None,
 ) -> list[dict[str, Any]]:
     """Runs the campaign (resumable: finished cases are read back), returns one record per row.
 
@@ -197,7 +200,7 @@ def run_validation(
         if rows is not None:
             selected = [selected[i] for i in rows if i < len(selected)]
         for m in range(members):
-            cases = build_cases(selected, resolution, numerics, threads, m, members)
+            cases = build_cases(selected, resolution, numerics, threads, m, members, theory)
             work += [(r, c, str(out)) for r, c in zip(selected, cases, strict=True)]
     if jobs <= 1:
         done = [_run_one(w) for w in work]

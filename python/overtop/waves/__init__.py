@@ -2,7 +2,8 @@
 
 * :class:`SolitaryWave` (and :func:`wave_number`, :func:`celerity`): the Boussinesq and Rayleigh
   solitary waves and Goring's piston trajectory, the same formulas as the engine's
-  ``waves/solitary``, for tests and for planning a flume.
+  ``waves/solitary``, for tests and for planning a flume; :class:`ExactSolitaryWave` the
+  engine's exact wave (``wave.theory = "exact"``), and :func:`solitary_wave` either by name.
 * :mod:`.regular`: linear dispersion, the Biesel (1951) piston transfer function, Madsen's (1971)
   second-order stroke, Miche's limit and the regular paddle signal with its ramp.
 * :mod:`.irregular`: JONSWAP / Pierson-Moskowitz components with SplitMix64 phases, exactly as
@@ -50,13 +51,24 @@ from .regular import (
     regular_paddle_x,
     wavelength,
 )
-from .solitary import LIMITING_HEIGHT_RATIO, THEORIES, SolitaryWave, celerity, wave_number
+from .solitary import (
+    ALL_THEORIES,
+    LIMITING_HEIGHT_RATIO,
+    THEORIES,
+    ExactSolitaryWave,
+    SolitaryWave,
+    celerity,
+    solitary_wave,
+    wave_number,
+)
 
 __all__ = [
+    "ALL_THEORIES",
     "LIMITING_HEIGHT_RATIO",
     "THEORIES",
     "Calibration",
     "CalibrationStep",
+    "ExactSolitaryWave",
     "GaugeCrest",
     "GaugeSea",
     "GaugeWaves",
@@ -81,6 +93,7 @@ __all__ = [
     "ramp",
     "regular_paddle_x",
     "regular_window",
+    "solitary_wave",
     "splitmix64_uniform",
     "wave_number",
     "wavelength",

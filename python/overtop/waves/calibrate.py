@@ -45,7 +45,7 @@ from ..analysis.spectral import resample_uniform, spectral_parameters, zero_cros
 from ..results import Run
 from ..simulate import CaseLike, _case_source, simulate
 from .regular import RAMP_PERIODS, group_velocity, miche_limit_height
-from .solitary import LIMITING_HEIGHT_RATIO, SolitaryWave
+from .solitary import LIMITING_HEIGHT_RATIO, ExactSolitaryWave, SolitaryWave, solitary_wave
 
 #: Inputs are kept below this H/d, a little under the limiting height, during the iteration.
 MAX_INPUT_HEIGHT_RATIO = 0.75
@@ -409,7 +409,9 @@ def _wave_geometry(case: dict[str, Any]) -> tuple[str, str, float, float, float]
     return kind, method, d, g, x_front
 
 
-def _run_length(method: str, wave: SolitaryWave, x_source: float, gauge_x: float) -> float:
+def _run_length(
+    method: str, wave: SolitaryWave | ExactSolitaryWave, x_source: float, gauge_x: float
+) -> float:
     """Simulated time (s) until the crest has passed the gauge, with a margin."""
     if method == "initial-condition":
         travel = (gauge_x - x_source) / wave.c
@@ -642,7 +644,7 @@ def calibrate_height(
         theory = str(base["wave"].get("theory", "rayleigh"))
 
         def measure_solitary(height: float, folder: Path, n: int) -> CalibrationStep:
-            wave = SolitaryWave(height, d, g, theory)
+            wave = solitary_wave(height, d, g, theory)
             t_end = end_time or _run_length(method, wave, x_source, gauge_x)
             passage = 2.0 * wave.half_length(0.05) / wave.c
             for _attempt in range(3):

@@ -11,6 +11,9 @@ velocity from continuity with a depth-uniform u: ``w = -z du/dx`` (z above the b
 Goring's piston moves with u at its own position: ``X = (H / (k d)) tanh[k (c t - X)]``, stroke
 ``S = 2 H / (k d)`` (``sqrt(16 H d / 3)`` for Boussinesq), run from theta = -3.8 to +3.8
 (eta = 0.2 % of H), duration ``T = 2 (3.8 + H/d) / (k c)``. Sources: shared/reference/waves.md §1.
+
+:class:`ExactSolitaryWave` is the engine's ``wave.theory = "exact"`` (the Euler equations' own
+solitary wave, Clamond & Dutykh 2013), computed by the engine itself through the binding.
 """
 
 from __future__ import annotations
@@ -24,6 +27,8 @@ from numpy.typing import ArrayLike
 #: H/d at and above which no solitary wave exists (the engine's and the parser's limit).
 LIMITING_HEIGHT_RATIO = 0.78
 THEORIES = ("rayleigh", "boussinesq")
+#: Every wave.theory of a solitary wave: the sech^2 shapes and the exact wave (initial condition).
+ALL_THEORIES = (*THEORIES, "exact")
 
 
 def wave_number(height: float, depth: float, theory: str = "rayleigh") -> float:
@@ -144,3 +149,65 @@ class SolitaryWave:
     def crest_leaves_paddle(self) -> float:
         """Time (s) after the start when the crest passes the paddle (mid-stroke): T/2."""
         return 0.5 * self.duration
+
+
+class ExactSolitaryWave:
+    """The exact solitary wave of the Euler equations (irrotational, flat bed): the engine's
+    ``wave.theory = "exact"`` for ``method = "initial-condition"``.
+
+    Computed as Clamond & Dutykh (2013, Computers & Fluids 84, 35-38) do: Babenko's equation
+    for the surface in conformally mapped coordinates, solved by Petviashvili's iteration, to
+    about 1e-12 of d, for H/d below 0.78. The engine's own solution (``overtop._core``), so what
+    this class gives is what the run starts from.
+    """
+
+    def __init__(self, height: float, depth: float, gravity: float = 9.81) -> None:
+        _check(height, depth, "rayleigh")
+        if not (math.isfinite(gravity) and gravity > 0.0):
+            raise ValueError(f"fluid.gravity: must be > 0 m/s2, got {gravity}")
+        from .._core import ExactSolitaryWave as _Exact
+
+        self.height, self.depth, self.gravity = float(height), float(depth), float(gravity)
+        self._w = _Exact(self.height, self.depth, self.gravity)
+
+    @property
+    def c(self) -> float:
+        """Celerity (m/s)."""
+        return float(self._w.c)
+
+    @property
+    def froude(self) -> float:
+        """c / sqrt(g d)."""
+        return float(self._w.froude)
+
+    @property
+    def volume(self) -> float:
+        """Volume above still water per unit width (m3/m)."""
+        return float(self._w.volume)
+
+    def eta(self, xi: ArrayLike) -> np.ndarray:
+        """Surface elevation above still water (m) at xi = x - x_crest (m)."""
+        return self._w.eta(np.asarray(xi, dtype=float))
+
+    def kinematics(self, xi: ArrayLike, z: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(u, w, p_excess) at xi = x - x_crest (m) and z above the bed (m), broadcast: the
+        velocities (m/s) and the pressure beyond rho g (d + eta - z) per unit density (m2/s2)."""
+        xi_b, z_b = np.broadcast_arrays(np.asarray(xi, dtype=float), np.asarray(z, dtype=float))
+        return self._w.kinematics(np.ascontiguousarray(xi_b), np.ascontiguousarray(z_b))
+
+    def half_length(self, fraction: float = 0.05) -> float:
+        """Distance from the crest where eta falls to ``fraction`` of H (m)."""
+        if not 0.0 < fraction < 1.0:
+            raise ValueError(f"fraction: must be in (0, 1), got {fraction}")
+        return float(self._w.half_length(fraction))
+
+
+def solitary_wave(
+    height: float, depth: float, gravity: float = 9.81, theory: str = "rayleigh"
+) -> SolitaryWave | ExactSolitaryWave:
+    """The solitary wave of ``wave.theory`` (one of :data:`ALL_THEORIES`)."""
+    if theory == "exact":
+        return ExactSolitaryWave(height, depth, gravity)
+    if theory not in THEORIES:
+        raise ValueError(f"wave.theory: must be one of {ALL_THEORIES}, got {theory!r}")
+    return SolitaryWave(height, depth, gravity, theory)
