@@ -255,7 +255,21 @@ def test_validation_command_rejects_bad_flags(tmp_path: Path) -> None:
         main(["validation", "baldock2012", "--numerics", "viscosity", "-o", str(tmp_path)])
     with pytest.raises(SystemExit, match="--rows 'a,b'"):
         main(["validation", "baldock2012", "--rows", "a,b", "-o", str(tmp_path)])
+    with pytest.raises(SystemExit):  # argparse: invalid choice
+        main(["validation", "baldock2012", "--wave-theory", "kdv", "-o", str(tmp_path)])
     assert not any(tmp_path.iterdir())
+
+
+def test_build_cases_with_another_wave_theory() -> None:
+    """theory= reaches every case (and its geometry); the template's is Rayleigh."""
+    rows = load_rows("overtopping")[:2]
+    base = build_cases(rows, 0.014)
+    exact = build_cases(rows, 0.014, theory="exact")
+    assert {c["wave"]["theory"] for c in base} == {"rayleigh"}
+    assert {c["wave"]["theory"] for c in exact} == {"exact"}
+    for b, e in zip(base, exact, strict=True):
+        assert e["wave"]["crest_x"] != b["wave"]["crest_x"]
+        assert e["wall"] != b["wall"]  # the flat bed is as long as the (shorter) exact wave
 
 
 def test_find_row_looks_a_laboratory_row_up_by_depth_and_height() -> None:
