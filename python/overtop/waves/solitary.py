@@ -40,12 +40,13 @@ def wave_number(height: float, depth: float, theory: str = "rayleigh") -> float:
 
 
 def celerity(height: float, depth: float, gravity: float = 9.81) -> float:
-    """c = sqrt(g (d + H)) (m/s), the same for both theories."""
-    _check(height, depth, "rayleigh")
+    """c = sqrt(g (d + H)) (m/s) of both sech^2 shapes (the exact wave's: ExactSolitaryWave.c)."""
+    _check(height, depth)
     return math.sqrt(gravity * (depth + height))
 
 
-def _check(height: float, depth: float, theory: str) -> None:
+def _check(height: float, depth: float, theory: str | None = None) -> None:
+    """Raises ValueError naming the key: d and H > 0, H/d below the limit, a sech^2 theory."""
     if not (math.isfinite(depth) and depth > 0.0):
         raise ValueError(f"wave.depth: must be > 0 m, got {depth}")
     if not (math.isfinite(height) and height > 0.0):
@@ -55,7 +56,7 @@ def _check(height: float, depth: float, theory: str) -> None:
             f"wave.height: H/d = {height / depth:.4g} must be below the limiting solitary-wave "
             f"height {LIMITING_HEIGHT_RATIO}"
         )
-    if theory not in THEORIES:
+    if theory is not None and theory not in THEORIES:
         raise ValueError(f"wave.theory: must be one of {THEORIES}, got {theory!r}")
 
 
@@ -162,7 +163,7 @@ class ExactSolitaryWave:
     """
 
     def __init__(self, height: float, depth: float, gravity: float = 9.81) -> None:
-        _check(height, depth, "rayleigh")
+        _check(height, depth)
         if not (math.isfinite(gravity) and gravity > 0.0):
             raise ValueError(f"fluid.gravity: must be > 0 m/s2, got {gravity}")
         from .._core import ExactSolitaryWave as _Exact
