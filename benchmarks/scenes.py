@@ -107,9 +107,11 @@ def beach(n: int, coefh: float = COEFH_FLUME, end_time: float = 1.0,
         name = f"bench_beach_{viscosity['scheme'].replace('+', '_')}_{n}"
 
     def make(dp: float) -> dict[str, Any]:
+        # the Rayleigh wave, as in every recorded row (the template's exact wave has a shorter
+        # flat bed, so the same n would need another dp)
         return solitary_beach(depth=0.26, height=0.061, tan_beta=0.1074, resolution=dp,
                               name=name, numerics=numerics, end_time=end_time,
-                              output_interval=end_time)
+                              output_interval=end_time, theory="rayleigh")
 
     # Fluid area and wall length from a coarse probe: n(dp) = A / dp^2 + 3 L / dp.
     probe = make(0.01)

@@ -30,7 +30,7 @@ def test_every_laboratory_row_gives_a_valid_scene() -> None:
 
 def test_scene_sizes_follow_the_wave() -> None:
     d, H = 0.26, 0.083
-    geo = solitary_geometry(d, H, TAN_BETA)
+    geo = solitary_geometry(d, H, TAN_BETA, theory="rayleigh")
     k = math.sqrt(3 * H / (4 * d**2 * (d + H)))
     # the front is at 2 % of H at the toe, the back at 2 % at the end wall
     assert H / math.cosh(k * geo.crest_x) ** 2 == pytest.approx(0.02 * H, rel=1e-9)
@@ -53,6 +53,10 @@ def test_scene_with_the_exact_wave() -> None:
     assert overtop.describe(case)["n_particles"] > 0
     with pytest.raises(ValueError, match="theory"):
         solitary_beach(depth=d, height=H, tan_beta=TAN_BETA, generation="piston", theory="exact")
+    # the template's default: exact in the domain, Rayleigh (Goring) for the piston
+    assert solitary_beach(depth=d, height=H, tan_beta=TAN_BETA)["wave"]["theory"] == "exact"
+    piston = solitary_beach(depth=d, height=H, tan_beta=TAN_BETA, generation="piston")
+    assert piston["wave"]["theory"] == "rayleigh"
 
 
 def test_piston_generation_puts_the_paddle_at_the_end_of_the_flat_flume() -> None:
@@ -217,9 +221,10 @@ def assert_wave_over_when_stopped(run: overtop.Run, case: dict) -> None:
 def test_overtopping_run_stops_once_the_wave_is_over(tmp_path: Path) -> None:
     """On a truncated beach the front sits at the crest while the wave overtops: the run goes on
     until the front has stayed below 0.8 of its peak, with no water crossing the crest, for the
-    ballistic recession time."""
+    ballistic recession time. (At 25 mm the peak, the crest's 0.091 m, is over the rule's 3 dp;
+    at 30 mm the exact wave's front peaks at 0.087 m, under 0.09 m, and the rule never applies.)"""
     case = solitary_beach(depth=0.26, height=0.083, tan_beta=0.1074, freeboard=0.091,
-                          resolution=0.03, numerics={"coefsound": 10.0}, threads=1)
+                          resolution=0.025, numerics={"coefsound": 10.0}, threads=1)
     run = overtop.simulate(case, output=tmp_path / "crest.h5")
     assert run.complete and run.series["overtopping_volume"][-1] > 0
     assert_wave_over_when_stopped(run, case)
@@ -230,9 +235,11 @@ def test_overtopping_run_outlasts_a_flickering_front(tmp_path: Path) -> None:
     """d = 0.21 m, H = 0.029 m, Z = 0.062 m at 14 mm with free-slip mDBC: the thin sheet over the
     crest drops out of the connected front (0.062 -> 0.038 -> 0.062 m within 0.3 s) while it still
     overtops. The rule that timed the recession from the first arrival at the crest stopped this
-    run at t = 3.80 s with 1.96 L/m of its 3.72 L/m crossed in the last 0.47 s."""
+    run at t = 3.80 s with 1.96 L/m of its 3.72 L/m crossed in the last 0.47 s (the Rayleigh
+    wave of that session, kept)."""
     (row,) = [r for r in load_rows("overtopping") if (r.d, r.H) == (0.21, 0.029)]
-    (case,) = build_cases([row], 0.014, numerics={"wall_friction": "none"}, threads=1)
+    (case,) = build_cases([row], 0.014, numerics={"wall_friction": "none"}, threads=1,
+                          theory="rayleigh")
     run = overtop.simulate(case, output=tmp_path / "flicker.h5")
     assert run.complete
     assert_wave_over_when_stopped(run, case)
@@ -261,10 +268,11 @@ def test_validation_command_rejects_bad_flags(tmp_path: Path) -> None:
 
 
 def test_build_cases_with_another_wave_theory() -> None:
-    """theory= reaches every case (and its geometry); the template's is Rayleigh."""
+    """theory= reaches every case (and its geometry); the template's is the exact wave."""
     rows = load_rows("overtopping")[:2]
-    base = build_cases(rows, 0.014)
-    exact = build_cases(rows, 0.014, theory="exact")
+    base = build_cases(rows, 0.014, theory="rayleigh")
+    exact = build_cases(rows, 0.014)
+    assert exact == build_cases(rows, 0.014, theory="exact")
     assert {c["wave"]["theory"] for c in base} == {"rayleigh"}
     assert {c["wave"]["theory"] for c in exact} == {"exact"}
     for b, e in zip(base, exact, strict=True):
@@ -279,3 +287,23 @@ def test_find_row_looks_a_laboratory_row_up_by_depth_and_height() -> None:
     assert row is not None and row.kind == "runup" and (row.d, row.H) == (0.26, 0.083)
     assert find_row("runup", 0.26, 0.084) is None
     assert find_row("overtopping", 0.21, 0.029).Z == 0.062  # type: ignore[union-attr]
+
+
+def test_case_files_are_the_template(tmp_path: Path) -> None:
+    """cases/baldock2012/ holds every row's case as the template writes it at 14 mm (regenerate
+    with `overtop validation baldock2012 --write-cases cases/baldock2012 --resolution 0.014`),
+    and each file is a valid case that runs through the same parser."""
+    from overtop.cli import main
+    from overtop.validation.baldock2012 import write_case_files
+
+    shipped = Path(__file__).resolve().parent.parent / "cases" / "baldock2012"
+    written = write_case_files(tmp_path, 0.014)
+    assert sorted(p.name for p in written) == sorted(p.name for p in shipped.glob("*.toml"))
+    assert len(written) == len(load_rows("runup")) + len(load_rows("overtopping"))
+    for path in written:
+        assert path.read_text() == (shipped / path.name).read_text(), path.name
+    overtop.validate(str(shipped / "overtopping_d0.26_H0.155_Z0.091.toml"))
+    main(["validation", "baldock2012", "--kind", "runup", "--write-cases", str(tmp_path / "cli"),
+          "--resolution", "0.014"])
+    assert (tmp_path / "cli" / "runup_d0.26_H0.155.toml").read_text() == (
+        shipped / "runup_d0.26_H0.155.toml").read_text()

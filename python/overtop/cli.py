@@ -83,6 +83,14 @@ def _cmd_validation(args: argparse.Namespace) -> int:
         resolution = float(args.resolution)
     except ValueError:
         pass
+    if args.write_cases:
+        from .validation.baldock2012 import write_case_files
+
+        for path in write_case_files(args.write_cases, resolution, kinds,
+                                     _numerics_overrides(args.numerics or []) or None,
+                                     args.wave_theory):
+            print(path)
+        return 0
     try:
         rows = [int(i) for i in args.rows.split(",")] if args.rows else None
     except ValueError:
@@ -150,6 +158,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--numerics", action="append", metavar="KEY=VALUE",
                    help="a [numerics] setting for every case, e.g. coefsound=10 or boundary=mdbc "
                         "(repeatable; the case files' checks apply)")
+    p.add_argument("--write-cases", metavar="DIR",
+                   help="write every row's case file (TOML, from the template at --resolution) "
+                        "into DIR and stop, without running")
     p.add_argument("--wave-theory", choices=ALL_THEORIES,
                    help="the wave.theory of every case instead of the template's "
                         f"({BEACH_WAVE_THEORY!r})")

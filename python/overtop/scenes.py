@@ -37,8 +37,13 @@ RESOLUTIONS: dict[str, tuple[float, float]] = {
 #: run-up changes by 2 % between 14 and 10 mm, where dynamic boundary particles change by 15 %.
 BEACH_NUMERICS: dict[str, Any] = {"boundary": "mdbc", "wall_friction": "log-law"}
 
-#: The template's wave.theory for the wave set in the domain (docs/waves.md).
-BEACH_WAVE_THEORY = "rayleigh"
+#: The template's wave.theory for the wave set in the domain: the Euler equations' exact solitary
+#: wave (Clamond & Dutykh 2013; docs/waves.md), which travels the flat bed unchanged, where the
+#: long-wave Rayleigh shape re-adjusts (+2 to +6 % in height at H/d = 0.6) with up to 17 % more
+#: water than a solitary wave of its height (docs/validation.md §4.4). A piston paddle follows
+#: Goring's trajectory of the Rayleigh shape (PISTON_WAVE_THEORY).
+BEACH_WAVE_THEORY = "exact"
+PISTON_WAVE_THEORY = "rayleigh"
 
 
 @dataclass(frozen=True)
@@ -82,7 +87,9 @@ def solitary_geometry(
     runs to the crest (truncated beach) or to 1.3 times a run-up estimate: Synolakis (1987),
     R/d = 2.831 sqrt(cot beta) (H/d)^(5/4), capped at 2 d since it over-predicts breaking waves.
     The run ends after the front has climbed and fallen back: travel to the shoreline plus
-    1.5 times the up-rush time sqrt(2R/g) / sin(beta) of a ballistic front.
+    3 times the up-rush time sqrt(2R/g) / sin(beta) of a ballistic front: a cap only, the
+    recession rule (measure.runup.stop_when_receded) ends the run (1.5 times was too short for
+    a swash tongue held back by the bed: 4 of 11 run-up rows with the exact wave ran into it).
     """
     if not (depth > 0 and height > 0):
         raise ValueError(f"depth and height must be > 0 m, got d = {depth!r}, H = {height!r}")
@@ -104,7 +111,7 @@ def solitary_geometry(
     sin_beta = tan_beta / math.sqrt(1 + tan_beta**2)
     travel = (abs(crest_x) + depth / tan_beta) / c
     uprush = math.sqrt(2 * max(runup, 0.05 * depth) / G) / sin_beta
-    return SolitaryGeometry(c, crest_x, x_start, x_top, y_top, runup, travel + 1.5 * uprush)
+    return SolitaryGeometry(c, crest_x, x_start, x_top, y_top, runup, travel + 3.0 * uprush)
 
 
 def solitary_beach(
@@ -122,7 +129,7 @@ def solitary_beach(
     generation: str = "initial-condition",
     flat_length: float = 10.5,
     crest_shift: float = 0.0,
-    theory: str = BEACH_WAVE_THEORY,
+    theory: str | None = None,
 ) -> dict[str, Any]:
     """Case dict: a solitary wave of height H (m) at the toe of a plane beach of slope tan_beta
     in still water of depth d (m); with a freeboard Z (m) the beach is truncated at a crest
@@ -135,7 +142,8 @@ def solitary_beach(
     (:func:`overtop.waves.calibrate_height`) to define H there, as the laboratory does.
 
     ``theory``: the wave.theory (``"rayleigh"``, ``"boussinesq"``; ``"exact"`` for the wave set
-    in the domain only).
+    in the domain only); default :data:`BEACH_WAVE_THEORY` in the domain,
+    :data:`PISTON_WAVE_THEORY` for the piston.
 
     ``crest_shift`` (m, initial-condition only) moves the wave's initial crest shoreward and
     nothing else: a fraction of dp samples the same wave differently on the particle lattice
@@ -150,6 +158,8 @@ def solitary_beach(
             f"generation: expected 'initial-condition' or 'piston', got {generation!r}")
     if generation == "piston" and not (math.isfinite(flat_length) and flat_length > 0):
         raise ValueError(f"flat_length: must be > 0 m, got {flat_length!r}")
+    if theory is None:
+        theory = PISTON_WAVE_THEORY if generation == "piston" else BEACH_WAVE_THEORY
     if theory == "exact" and generation == "piston":
         raise ValueError("theory: 'exact' is for generation='initial-condition'; a piston follows "
                          "Goring's trajectory of a sech^2 shape ('rayleigh' or 'boussinesq')")
