@@ -84,8 +84,8 @@ def solitary_geometry(
     The crest starts where the wave's front has fallen to 2 % of H at the toe
     (|x| = arccosh(sqrt(50)) / k for the sech^2 shapes), the end wall where its back has fallen
     to 2 % too. The slope runs to the crest (truncated beach) or to 1.3 times a run-up estimate:
-    Synolakis (1987),
-    R/d = 2.831 sqrt(cot beta) (H/d)^(5/4), capped at 2 d since it over-predicts breaking waves.
+    Synolakis (1987), R/d = 2.831 sqrt(cot beta) (H/d)^(5/4), capped at 2 d since it
+    over-predicts breaking waves.
     The run ends after the front has climbed and fallen back: travel to the shoreline plus
     3 times the up-rush time sqrt(2R/g) / sin(beta) of a ballistic front: a cap only, the
     recession rule (measure.runup.stop_when_receded) ends the run (1.5 times was too short for
