@@ -4,30 +4,19 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <functional>
 
+#include "calculus.hpp"
 #include "overtop/waves/solitary.hpp"
 
 using namespace overtop;
 using overtop::waves::SolitaryWave;
 using Theory = WaveSpec::Theory;
+using overtop::testing::central;
+using overtop::testing::simpson;
 
 namespace {
 
 constexpr double kG = 9.81;
-
-/// Composite Simpson rule of fn over [a, b] with n (even) intervals.
-double simpson(const std::function<double(double)>& fn, double a, double b, int n) {
-  const double h = (b - a) / n;
-  double s = fn(a) + fn(b);
-  for (int i = 1; i < n; ++i) s += (i % 2 ? 4.0 : 2.0) * fn(a + i * h);
-  return s * h / 3.0;
-}
-
-/// Central difference of fn at x with step h.
-double central(const std::function<double(double)>& fn, double x, double h) {
-  return (fn(x + h) - fn(x - h)) / (2.0 * h);
-}
 
 struct WaveCase {
   double H, d;

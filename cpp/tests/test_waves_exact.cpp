@@ -6,22 +6,16 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <functional>
 
+#include "calculus.hpp"
 #include "overtop/waves/solitary_exact.hpp"
 
+using overtop::testing::simpson;
 using overtop::waves::ExactSolitaryWave;
 
 namespace {
 
 constexpr double kG = 9.81;
-
-double simpson(const std::function<double(double)>& fn, double a, double b, int n) {
-  const double h = (b - a) / n;
-  double s = fn(a) + fn(b);
-  for (int i = 1; i < n; ++i) s += (i % 2 ? 4.0 : 2.0) * fn(a + i * h);
-  return s * h / 3.0;
-}
 
 }  // namespace
 

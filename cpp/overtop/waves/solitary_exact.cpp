@@ -6,11 +6,12 @@
 #include <string>
 #include <unsupported/Eigen/FFT>
 
+#include "common/numbers.hpp"
+
 namespace overtop::waves {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kGrid = 8192;           // Fourier modes of the Babenko solve (even)
 constexpr double kTolerance = 1e-13;  // Petviashvili: largest change of eta / d to stop at
 constexpr int kMaxIterations = 5000;
