@@ -78,24 +78,31 @@ def test_python_piston_solves_gorings_ode() -> None:
 # ---------------------------------------------------------------------------------------------
 
 
-def test_initial_condition_fields(tmp_path: Path) -> None:
-    """u = c eta/(d+eta), w = -z du/dx, p = rho0 g (d + eta - z) through the Tait law, the fill
-    below the wave's surface and within one spacing of it."""
+@pytest.mark.parametrize("theory", ["rayleigh", "exact"])
+def test_initial_condition_fields(tmp_path: Path, theory: str) -> None:
+    """The particles start with the wave's velocities at their positions (Rayleigh:
+    u = c eta/(d+eta), w = -z du/dx; exact: the Euler solution), its pressure (hydrostatic under
+    the local surface, plus the exact wave's excess) through the Tait law, the fill below the
+    wave's surface and within one spacing of it."""
     case = load("solitary_flat_eps03.toml")
+    case["wave"]["theory"] = theory
     case["run"].update(end_time=1e-4, output_interval=1e-4)
     run = overtop.simulate(case, output=tmp_path / "ic.h5", threads=1)
     s = run.snapshot(0)
     f = s.fluid
     w = case["wave"]
     d, dp = case["fluid"]["region"][0]["level"], case["resolution"]["dp"]
-    wave = SolitaryWave(w["height"], d)
+    wave = solitary_wave(w["height"], d, theory=theory)
     x, y = s.x[f], s.y[f]
     xi = x - w["crest_x"]
+    u, v, p_excess = wave.kinematics(xi, y)
     scale = wave.c * w["height"] / d
-    assert np.abs(s.u[f] - wave.u(xi)).max() < 1e-5 * scale
-    assert np.abs(s.v[f] + y * wave.dudx(xi)).max() < 1e-5 * scale
-    p_exact = RHO0 * G * (d + wave.eta(xi) - y)
+    assert np.abs(s.u[f] - u).max() < 1e-5 * scale
+    assert np.abs(s.v[f] - v).max() < 1e-5 * scale
+    p_exact = RHO0 * (G * (d + wave.eta(xi) - y) + p_excess)
     assert np.abs(s.p[f] - p_exact).max() < 1e-3 * RHO0 * G * d
+    if theory == "exact":
+        assert p_excess.min() < -0.01 * G * d  # under the crest: below hydrostatic
     columns = np.unique(np.round(x / dp, 6))
     top = np.array([y[np.round(x / dp, 6) == c].max() for c in columns])
     surface = d + wave.eta(columns * dp - w["crest_x"])
@@ -150,34 +157,6 @@ def test_exact_wave_against_grimshaw_and_its_own_mass_flux() -> None:
         ExactSolitaryWave(0.8 * d, d)
     with pytest.raises(ValueError, match="wave.theory"):
         solitary_wave(0.1, d, theory="kdv")
-
-
-def test_initial_condition_fields_exact(tmp_path: Path) -> None:
-    """wave.theory = "exact": the particles start with the exact wave's velocities at their
-    positions, its pressure (hydrostatic under the local surface plus the excess) through the
-    Tait law, and the fill follows its surface."""
-    case = load("solitary_flat_eps03.toml")
-    case["wave"]["theory"] = "exact"
-    case["run"].update(end_time=1e-4, output_interval=1e-4)
-    run = overtop.simulate(case, output=tmp_path / "ic.h5", threads=1)
-    s = run.snapshot(0)
-    f = s.fluid
-    w = case["wave"]
-    d, dp = case["fluid"]["region"][0]["level"], case["resolution"]["dp"]
-    wave = ExactSolitaryWave(w["height"], d)
-    x, y = s.x[f], s.y[f]
-    xi = x - w["crest_x"]
-    u, v, p_excess = wave.kinematics(xi, y)
-    scale = wave.c * w["height"] / d
-    assert np.abs(s.u[f] - u).max() < 1e-5 * scale
-    assert np.abs(s.v[f] - v).max() < 1e-5 * scale
-    p_exact = RHO0 * (G * (d + wave.eta(xi) - y) + p_excess)
-    assert np.abs(s.p[f] - p_exact).max() < 1e-3 * RHO0 * G * d
-    assert p_excess.min() < -0.01 * G * d  # under the crest: below hydrostatic
-    columns = np.unique(np.round(x / dp, 6))
-    top = np.array([y[np.round(x / dp, 6) == c].max() for c in columns])
-    surface = d + wave.eta(columns * dp - w["crest_x"])
-    assert np.all(top < surface) and np.all(top > surface - dp)
 
 
 def test_exact_wave_is_for_the_initial_condition_only() -> None:

@@ -100,6 +100,13 @@ class SolitaryWave:
         deta = -2.0 * self.k * e * np.tanh(self.k * xi)
         return self.c * self.depth * deta / (self.depth + e) ** 2
 
+    def kinematics(self, xi: ArrayLike, z: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(u, w, p_excess) at xi = x - x_crest (m) and z above the bed (m), as
+        :meth:`ExactSolitaryWave.kinematics`: u = c eta/(d+eta), w = -z du/dx, and no pressure
+        beyond the hydrostatic (m/s, m/s, m2/s2)."""
+        xi_b, z_b = np.broadcast_arrays(np.asarray(xi, dtype=float), np.asarray(z, dtype=float))
+        return self.u(xi_b), -z_b * self.dudx(xi_b), np.zeros_like(xi_b)
+
     def half_length(self, fraction: float = 0.05) -> float:
         """Distance from the crest where eta falls to ``fraction`` of H (m): 2.178/k for 5 %."""
         if not 0.0 < fraction < 1.0:
