@@ -30,11 +30,15 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kLimitingSolitary = 0.78;  // H/d above which no solitary wave exists
 constexpr std::int8_t kFluid = static_cast<std::int8_t>(Kind::Fluid);
 constexpr std::int8_t kMoving = static_cast<std::int8_t>(Kind::Moving);
-// Fluid densities outside these bounds (x rho0) mean the run has become unphysical.
+// Fluid densities outside these bounds (x rho0) mean the run has become unphysical, except for
+// an isolated particle (below), which is excluded.
 constexpr float kRhoLow = 0.7f, kRhoHigh = 1.3f;
-// Run-up: a particle counts when at least this many fluid particles lie within 2 dp of it
-// (more than a one-particle chain: a single-layer film particle has two).
+// A body of water: a particle with at least this many other fluid particles within 2 dp (more
+// than a one-particle chain: a single-layer film particle has two). The run-up counts only such
+// particles; one with fewer is spray.
 constexpr int kRunupNeighbours = 3;
+// Why a particle was retired (/retired/reason).
+enum class Retired : int { LeftDomain = 0, Sink = 1, Isolated = 2 };
 
 /// The face of the piston paddle at rest: the largest x of the moving wall's points.
 double paddle_face_x(const std::vector<WallSpec>& walls) {
@@ -500,7 +504,15 @@ void Simulation::retire_and_check() {
     const bool finite = std::isfinite(P_.x[i]) && std::isfinite(P_.y[i]) &&
                         std::isfinite(P_.u[i]) && std::isfinite(P_.v[i]) &&
                         std::isfinite(P_.rho[i]);
-    if (!finite || P_.rho[i] < lo || P_.rho[i] > hi) {
+    const bool out_of_bounds = finite && (P_.rho[i] < lo || P_.rho[i] > hi);
+    // An isolated particle out of the density bounds is excluded (and listed): a droplet's
+    // density in weakly compressible SPH is no sample of a pressure field, and a lone particle
+    // pinned against a wall can be driven out of the bounds while the flow is sound. One in a
+    // body of water out of the bounds, or any non-finite state, ends the run.
+    const bool excluded =
+        out_of_bounds &&
+        measures::fluid_neighbours(P_, i, 2.0 * c.dp, kRunupNeighbours) < kRunupNeighbours;
+    if (!finite || (out_of_bounds && !excluded)) {
       if (cause.empty())
         cause = !finite ? "non-finite position, velocity or density"
                         : "fluid density out of bounds [" + fmt(lo) + ", " + fmt(hi) + "] kg/m3";
@@ -514,18 +526,22 @@ void Simulation::retire_and_check() {
     // spacing in front of it where a film running down a face at the section clings (NaN
     // level: never). Water there has overtopped: one that had slipped back across the section
     // into that skin is counted over again.
-    const bool in_sink = c.overtopping.enabled && P_.y[i] < c.overtopping.sink_below &&
+    const bool in_sink = !excluded && c.overtopping.enabled && P_.y[i] < c.overtopping.sink_below &&
                          P_.x[i] >= c.overtopping.x - 0.5 * c.dp;
     if (in_sink && P_.x[i] < c.overtopping.x) overtopped_ += res_.particle_volume;
-    if (left_domain || in_sink) {
+    if (left_domain || in_sink || excluded) {
       keep[i] = 0;
       any_retired = true;
+      const Retired why =
+          excluded ? Retired::Isolated : (left_domain ? Retired::LeftDomain : Retired::Sink);
+      n_excluded_ += excluded;
       retired_id_.push_back(P_.id[i]);
       retired_time_.push_back(t_);
       retired_x_.push_back(P_.x[i]);
       retired_y_.push_back(P_.y[i]);
       retired_u_.push_back(P_.u[i]);
       retired_v_.push_back(P_.v[i]);
+      retired_reason_.push_back(static_cast<double>(why));
     }
   }
   if (!bad_ids.empty()) throw SimulationError(cause, t_, step_, bad_ids, bad_at);
@@ -625,18 +641,21 @@ void Simulation::record_series() {
   series_.rows.push_back(std::move(row));
 }
 
+void Simulation::write_retired(Hdf5Writer& out) {
+  const std::vector<double> ids(retired_id_.begin(), retired_id_.end());
+  out.write_array("/retired/id", ids, "1");
+  out.write_array("/retired/time", retired_time_, "s");
+  out.write_array("/retired/x", retired_x_, "m");
+  out.write_array("/retired/y", retired_y_, "m");
+  out.write_array("/retired/u", retired_u_, "m/s");
+  out.write_array("/retired/v", retired_v_, "m/s");
+  out.write_array("/retired/reason", retired_reason_, "1");
+  retired_written_ = retired_id_.size();
+}
+
 void Simulation::write_snapshot(Hdf5Writer& out, double next_output, bool diagnostic) {
   // The retired particles so far, when there are new ones: a killed run's file has them too.
-  if (retired_id_.size() != retired_written_) {
-    const std::vector<double> ids(retired_id_.begin(), retired_id_.end());
-    out.write_array("/retired/id", ids, "1");
-    out.write_array("/retired/time", retired_time_, "s");
-    out.write_array("/retired/x", retired_x_, "m");
-    out.write_array("/retired/y", retired_y_, "m");
-    out.write_array("/retired/u", retired_u_, "m/s");
-    out.write_array("/retired/v", retired_v_, "m/s");
-    retired_written_ = retired_id_.size();
-  }
+  if (retired_id_.size() != retired_written_) write_retired(out);
   SnapshotView s{};
   s.time = t_;
   s.n = P_.size();
@@ -764,13 +783,17 @@ double Simulation::restore(const std::string& path, Hdf5Writer* out) {
   const auto r_time = in.array("/retired/time");
   const auto r_id = in.array("/retired/id"), r_x = in.array("/retired/x"),
              r_y = in.array("/retired/y"), r_u = in.array("/retired/u"),
-             r_v = in.array("/retired/v");
+             r_v = in.array("/retired/v"), r_reason = in.array("/retired/reason");
   for (std::size_t k = 0; k < r_time.size() && k < r_id.size(); ++k) {
     if (r_time[k] > time) continue;
     retired_id_.push_back(static_cast<std::int32_t>(r_id[k]));
     retired_time_.push_back(r_time[k]);
     retired_x_.push_back(r_x.at(k)), retired_y_.push_back(r_y.at(k));
     retired_u_.push_back(r_u.at(k)), retired_v_.push_back(r_v.at(k));
+    // (-1: a file written before the reasons were recorded)
+    const double why = k < r_reason.size() ? r_reason[k] : -1.0;
+    retired_reason_.push_back(why);
+    n_excluded_ += why == static_cast<double>(Retired::Isolated);
   }
   if (retired_id_.size() != static_cast<std::size_t>(a.at("n_retired")))
     throw OutputError("restart: " + path + ": /retired holds " +
@@ -902,14 +925,8 @@ RunResult Simulation::run_with(const RunOptions& options, Hdf5Writer* out) {
     out->set_attribute("peak_memory", peak_resident_bytes(), "B");
     out->set_attribute("steps", static_cast<long long>(step_));
     out->set_attribute("overtopped_volume", overtopped_, "m3/m");
-    std::vector<double> ids(retired_id_.begin(), retired_id_.end());
-    out->write_array("/retired/id", ids, "1");
-    out->write_array("/retired/time", retired_time_, "s");
-    out->write_array("/retired/x", retired_x_, "m");
-    out->write_array("/retired/y", retired_y_, "m");
-    out->write_array("/retired/u", retired_u_, "m/s");
-    out->write_array("/retired/v", retired_v_, "m/s");
-    retired_written_ = retired_id_.size();
+    out->set_attribute("n_excluded", static_cast<long long>(n_excluded_));
+    write_retired(*out);
     out->finish(complete, status);
     result.output = out->path();
   };
@@ -973,10 +990,15 @@ RunResult Simulation::run_with(const RunOptions& options, Hdf5Writer* out) {
   }
   if (series_.rows.back()[0] < t_) sample();
   snapshot();
-  finish(true, receded() ? "complete: the run-up front receded below " +
-                               fmt(case_.runup.stop_when_receded) + " of its peak " +
-                               fmt(runup_peak_) + " m at t = " + fmt(t_) + " s"
-                         : std::string("complete"));
+  std::string status = receded() ? "complete: the run-up front receded below " +
+                                       fmt(case_.runup.stop_when_receded) + " of its peak " +
+                                       fmt(runup_peak_) + " m at t = " + fmt(t_) + " s"
+                                 : std::string("complete");
+  if (n_excluded_ > 0)
+    status += "; " + std::to_string(n_excluded_) +
+              " isolated fluid particle(s) excluded, their density out of bounds (/retired, "
+              "reason 2)";
+  finish(true, status);
   return result;
 }
 

@@ -113,6 +113,8 @@ class Simulation {
   double time() const { return t_; }
   long long steps() const { return step_; }
   std::size_t retired() const { return retired_id_.size(); }
+  /// Of the retired, those excluded as isolated with their density out of bounds.
+  std::size_t excluded() const { return n_excluded_; }
   double overtopped_volume() const { return overtopped_; }  // m^3/m
   /// The physics in use, one line per choice.
   std::string physics_description() const;
@@ -123,6 +125,8 @@ class Simulation {
   /// particles), copies what the run wrote up to it into `out`; returns the next output time.
   double restore(const std::string& path, Hdf5Writer* out);
   void write_snapshot(Hdf5Writer& out, double next_output, bool diagnostic);
+  /// /retired: every retired particle so far, with why (reason).
+  void write_retired(Hdf5Writer& out);
   void build_scene();
   void sort_and_bin();
   InteractionStats evaluate();
@@ -174,10 +178,13 @@ class Simulation {
                          // its peak, or with water crossing measure.overtopping.x
   float c_max_ = 0;
   Series series_;
-  // Retired particles (left the domain): never silently dropped.
+  // Retired particles (left the domain, fell into the overtopping sink, or excluded as
+  // isolated with their density out of bounds): never silently dropped. reason: 0, 1, 2.
   std::vector<std::int32_t> retired_id_;
-  std::vector<double> retired_time_, retired_x_, retired_y_, retired_u_, retired_v_;
+  std::vector<double> retired_time_, retired_x_, retired_y_, retired_u_, retired_v_,
+      retired_reason_;
   std::size_t retired_written_ = 0;  // retired particles in the file's /retired so far
+  std::size_t n_excluded_ = 0;       // of them, excluded (reason 2)
 };
 
 }  // namespace overtop

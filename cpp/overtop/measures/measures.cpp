@@ -50,6 +50,17 @@ double surface_at(const Particles& P, KernelType kernel, double h, double mass, 
   });
 }
 
+int fluid_neighbours(const Particles& P, std::size_t i, double radius, int enough) {
+  const double r2 = radius * radius;
+  int n = 0;
+  for (std::size_t j = 0; j < P.size() && n < enough; ++j) {
+    if (j == i || !P.is_fluid(j)) continue;
+    const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i];
+    n += dx * dx + dy * dy < r2;
+  }
+  return n;
+}
+
 RunupResult runup(const Particles& P, const CellList& cells, const RunupSpec& slope, double swl,
                   double dp, double film, int min_neighbours) {
   const Vec2 A = slope.slope_start, B = slope.slope_end;

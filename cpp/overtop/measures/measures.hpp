@@ -17,6 +17,10 @@ namespace overtop::measures {
 double surface_at(const Particles& P, KernelType kernel, double h, double mass, double x_g,
                   double dp);
 
+/// The other fluid particles within `radius` (m) of particle i, counted up to `enough` (the
+/// count stops there). O(N): for the rare particle that needs it, not for every step's loop.
+int fluid_neighbours(const Particles& P, std::size_t i, double radius, int enough);
+
 /// Run-up on a plane slope: the elevation above still water of the wetted line, i.e. of the slope
 /// surface at the furthest point s along the slope that the water reaches. Particles over the
 /// slope are those whose projection s on the slope line lies between the still-water shoreline
