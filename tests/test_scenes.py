@@ -188,6 +188,27 @@ def test_validation_command_end_to_end(tmp_path: Path) -> None:
     assert again == records  # resumed from disk, not recomputed
 
 
+@pytest.mark.slow
+def test_validation_calibrates_the_height_at_the_toe(tmp_path: Path) -> None:
+    """--calibrate-toe: the case runs with the input height the short runs found, and the last
+    calibration run's toe crest is within the tolerance of the laboratory's H (Baldock et al.
+    2012 define H at the toe), where the uncorrected wave arrives lower."""
+    from overtop.validation import run_validation
+    from overtop.validation.baldock2012 import TOE_TOLERANCE
+
+    row = load_rows("overtopping")[4]
+    (r,) = run_validation(["overtopping"], 0.03, tmp_path, rows=[4], threads=1,
+                          calibrate_toe=True)
+    assert "error_pct" in r and 1 <= r["calibration_runs"] <= 3
+    first, last = r["calibration_H_toe"][0], r["calibration_H_toe"][-1]
+    assert first < row.H * (1 - TOE_TOLERANCE)  # the scheme's loss on the way to the toe
+    assert r["calibration_converged"] and abs(last / row.H - 1) < TOE_TOLERANCE
+    assert r["H_input"] > row.H
+    # a separate result from the uncalibrated run of the same case
+    (plain,) = run_validation(["overtopping"], 0.03, tmp_path / "plain", rows=[4], threads=1)
+    assert plain["case_hash"] != r["case_hash"] and "H_input" not in plain
+
+
 def test_single_wave_run_stops_once_the_front_has_receded(tmp_path: Path) -> None:
     """measure.runup.stop_when_receded (set by the template): the run ends after the run-up
     peak, once the front is back below 0.8 of it, well before the end-time cap."""

@@ -102,7 +102,8 @@ def _cmd_validation(args: argparse.Namespace) -> int:
                          "(runs per row)")
     records = run_validation(kinds, resolution, args.output, jobs=args.jobs,
                              threads=args.threads, rows=rows, numerics=numerics or None,
-                             members=args.members, theory=args.wave_theory)
+                             members=args.members, theory=args.wave_theory,
+                             calibrate_toe=args.calibrate_toe)
     for path in write_outputs(records, args.output):
         print(path)
     for kind in kinds:
@@ -164,6 +165,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--wave-theory", choices=ALL_THEORIES,
                    help="the wave.theory of every case instead of the template's "
                         f"({BEACH_WAVE_THEORY!r})")
+    p.add_argument("--calibrate-toe", action="store_true",
+                   help="correct each case's input wave height by short runs until the crest "
+                        "at the toe gauge is the laboratory's H (within 1 %%, at most 3 runs), "
+                        "as the laboratory defines it")
     p.set_defaults(func=_cmd_validation)
 
     for module in ("formulas_cli", "sweep.cli", "report.cli"):

@@ -32,6 +32,12 @@ from ..sweep.tomlw import dumps
 TAN_BETA = 0.1074  # 1:9.31 (Baldock et al. 2012)
 KINDS = ("runup", "overtopping")
 
+#: Calibration at the toe (``calibrate_toe``): stop when the toe gauge's crest is within this
+#: fraction of the laboratory's H, after at most TOE_CALIBRATION_RUNS short runs (each until the
+#: crest has passed the toe, about a quarter of a case).
+TOE_TOLERANCE = 0.01
+TOE_CALIBRATION_RUNS = 3
+
 
 @dataclass(frozen=True)
 class Row:
@@ -165,16 +171,34 @@ def _leaked(run: Any, case: dict[str, Any]) -> float:
     return 1000.0 * n * case["resolution"]["dp"] ** 2
 
 
-def _run_one(args: tuple[Row, dict[str, Any], str]) -> dict[str, Any]:
+def _calibrate_at_toe(row: Row, case: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
+    """The case with its input wave.height corrected so that the crest at the toe gauge
+    (x = 0) is the laboratory's H, as Baldock et al. (2012) define it; and what the
+    calibration did, for the record (:func:`overtop.waves.calibrate_height`)."""
+    from ..waves import calibrate_height
+
+    # (the calibration runs keep the case's run settings, its threads among them)
+    cal = calibrate_height(case, gauge_x=0.0, target=row.H, tol=TOE_TOLERANCE,
+                           max_iter=TOE_CALIBRATION_RUNS)
+    return cal.case, {
+        "H_input": cal.height,
+        "calibration_runs": len(cal.steps),
+        "calibration_converged": cal.converged,
+        "calibration_H_toe": [s.measured_height for s in cal.steps],
+    }
+
+
+def _run_one(args: tuple[Row, dict[str, Any], str, bool]) -> dict[str, Any]:
     from .. import SimulationError, simulate
 
-    row, case, out_dir = args
+    row, case, out_dir, calibrate = args
     out = Path(out_dir)
     record_path = out / f"{case['case']['name']}.json"
     # The resolved case, the release and the engine's source hash identify a result: a finished
     # one is read back (resume), one from other settings or another engine is recomputed.
+    calibration = (f"toe {TOE_TOLERANCE} {TOE_CALIBRATION_RUNS}" if calibrate else "")
     key = hashlib.sha256(
-        (json.dumps(case, sort_keys=True) + __version__ + __engine_hash__).encode()
+        (json.dumps(case, sort_keys=True) + __version__ + __engine_hash__ + calibration).encode()
     ).hexdigest()[:16]
     if record_path.is_file():
         done = json.loads(record_path.read_text())
@@ -186,6 +210,9 @@ def _run_one(args: tuple[Row, dict[str, Any], str]) -> dict[str, Any]:
                               "numerics": case.get("numerics", {})}
     t0 = time.perf_counter()
     try:
+        if calibrate:
+            case, done_calibration = _calibrate_at_toe(row, case)
+            record.update(done_calibration, calibration_wall_time_s=time.perf_counter() - t0)
         run = simulate(case, output=out / f"{case['case']['name']}.h5", overwrite=True)
         s = run.series
         toe = s["gauge_eta"][:, -1]
@@ -223,8 +250,14 @@ def run_validation(
     rows: Sequence[int] | None = None,
     members: int = 1,
     theory: str | None = None,
+    calibrate_toe: bool = False,
 ) -> list[dict[str, Any]]:
     """Runs the campaign (resumable: finished cases are read back), returns one record per row.
+
+    With ``calibrate_toe`` each case's input wave.height is first corrected by short runs
+    (:func:`_calibrate_at_toe`) so that the crest at the toe gauge is the laboratory's H,
+    where Baldock et al. define it; the wave otherwise loses a few per cent to the scheme's
+    dissipation between its initial crest and the toe. Its wall time includes those runs.
 
     jobs cases run at once in separate processes with `threads` OpenMP threads each. With
     members > 1 every row is run that many times, the wave shifted by a fraction of a spacing
@@ -233,14 +266,15 @@ def run_validation(
     """
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    work: list[tuple[Row, dict[str, Any], str]] = []
+    work: list[tuple[Row, dict[str, Any], str, bool]] = []
     for kind in kinds:
         selected = load_rows(kind)
         if rows is not None:
             selected = [selected[i] for i in rows if i < len(selected)]
         for m in range(members):
             cases = build_cases(selected, resolution, numerics, threads, m, members, theory)
-            work += [(r, c, str(out)) for r, c in zip(selected, cases, strict=True)]
+            work += [(r, c, str(out), calibrate_toe)
+                     for r, c in zip(selected, cases, strict=True)]
     if jobs <= 1:
         done = [_run_one(w) for w in work]
     else:
