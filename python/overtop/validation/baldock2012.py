@@ -34,7 +34,8 @@ KINDS = ("runup", "overtopping")
 
 #: Calibration at the toe (``calibrate_toe``): stop when the toe gauge's crest is within this
 #: fraction of the laboratory's H, after at most TOE_CALIBRATION_RUNS short runs (each until the
-#: crest has passed the toe, about a quarter of a case).
+#: crest has passed the toe: at 14 mm 40-55 % of the case's own wall time; two runs on every row
+#: measured, docs/validation.md §4.5).
 TOE_TOLERANCE = 0.01
 TOE_CALIBRATION_RUNS = 3
 
@@ -211,7 +212,10 @@ def _run_one(args: tuple[Row, dict[str, Any], str, bool]) -> dict[str, Any]:
     t0 = time.perf_counter()
     try:
         if calibrate:
-            case, done_calibration = _calibrate_at_toe(row, case)
+            try:
+                case, done_calibration = _calibrate_at_toe(row, case)
+            except (ValueError, RuntimeError) as e:  # a toe gauge that stayed dry, a failed run
+                raise SimulationError(f"calibration at the toe: {e}") from e
             record.update(done_calibration, calibration_wall_time_s=time.perf_counter() - t0)
         run = simulate(case, output=out / f"{case['case']['name']}.h5", overwrite=True)
         s = run.series
