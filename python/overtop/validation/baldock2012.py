@@ -34,8 +34,8 @@ KINDS = ("runup", "overtopping")
 
 #: Calibration at the toe (``calibrate_toe``): stop when the toe gauge's crest is within this
 #: fraction of the laboratory's H, after at most TOE_CALIBRATION_RUNS short runs (each until the
-#: crest has passed the toe: at 14 mm 40-55 % of the case's own wall time; two runs on every row
-#: measured, docs/validation.md §4.5).
+#: crest has passed the toe: at 14 mm 25-55 % of the case's own wall time; two runs on most rows,
+#: docs/validation.md §4.5).
 TOE_TOLERANCE = 0.01
 TOE_CALIBRATION_RUNS = 3
 
