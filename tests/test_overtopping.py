@@ -66,6 +66,10 @@ def test_sink_keeps_the_overtopped_water_and_the_space_under_the_ledge_dry(
         x_max = ledge(sink)["domain"]["x"][1]
         assert np.all(gone["x"] >= X_C - 0.5 * DP)
         assert np.all((gone["y"] < CREST) | (gone["x"] > x_max))
+        # /retired/reason: 1 the sink, 0 out of the domain; none excluded (2)
+        in_domain = gone["x"] <= x_max
+        assert np.all(gone["reason"][in_domain] == 1) and np.all(gone["reason"][~in_domain] == 0)
+        assert run.attrs["n_excluded"] == 0
         assert volume == pytest.approx(len(gone["x"]) + beyond, abs=1e-6)
         assert len(gone["x"]) > 100  # most of the 225-particle column went over
         assert under_the_ledge(run) == 0
