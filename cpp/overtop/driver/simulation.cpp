@@ -511,7 +511,7 @@ void Simulation::retire_and_check() {
     // body of water out of the bounds, or any non-finite state, ends the run.
     const bool excluded =
         out_of_bounds &&
-        measures::fluid_neighbours(P_, i, 2.0 * c.dp, kRunupNeighbours) < kRunupNeighbours;
+        measures::fluid_neighbours(P_, *cells_, i, 2.0 * c.dp, kRunupNeighbours) < kRunupNeighbours;
     if (!finite || (out_of_bounds && !excluded)) {
       if (cause.empty())
         cause = !finite ? "non-finite position, velocity or density"

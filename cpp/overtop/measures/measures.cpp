@@ -50,14 +50,16 @@ double surface_at(const Particles& P, KernelType kernel, double h, double mass, 
   });
 }
 
-int fluid_neighbours(const Particles& P, std::size_t i, double radius, int enough) {
+int fluid_neighbours(const Particles& P, const CellList& cells, std::size_t i, double radius,
+                     int enough) {
   const double r2 = radius * radius;
   int n = 0;
-  for (std::size_t j = 0; j < P.size() && n < enough; ++j) {
-    if (j == i || !P.is_fluid(j)) continue;
-    const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i];
-    n += dx * dx + dy * dy < r2;
-  }
+  cells.for_each_range(P.x[i], P.y[i], [&](std::size_t b, std::size_t e) {
+    for (std::size_t j = b; j < e && n < enough; ++j) {
+      const double dx = P.x[i] - P.x[j], dy = P.y[i] - P.y[j];
+      n += (j != i && P.is_fluid(j) && dx * dx + dy * dy < r2);
+    }
+  });
   return n;
 }
 
@@ -85,17 +87,6 @@ RunupResult runup(const Particles& P, const CellList& cells, const RunupSpec& sl
     s_max[b] = std::max(s_max[b], s);
   }
   RunupResult r{0.0, 0.0, 0.0, 0.0};  // 0 until the water climbs above the still level
-  const double r2 = 4.0 * dp * dp;
-  auto neighbours = [&](std::size_t i) {
-    int c = 0;
-    cells.for_each_range(P.x[i], P.y[i], [&](std::size_t b, std::size_t e) {
-      for (std::size_t j = b; j < e; ++j) {
-        const double dx = P.x[i] - P.x[j], dy = P.y[i] - P.y[j];
-        c += (j != i && P.is_fluid(j) && dx * dx + dy * dy < r2);
-      }
-    });
-    return c;
-  };
   // The front is where the water reaches along the slope: R is the slope's elevation at the
   // furthest qualifying particle's projection (the wetted line), not the particle's own height.
   auto elevation = [&](double s) { return A.y() + std::min(s, L) * t.y() - swl; };
@@ -107,7 +98,7 @@ RunupResult runup(const Particles& P, const CellList& cells, const RunupSpec& sl
   bool have_connected = false;
   for (const auto& [s, i] : by_s) {
     if (!(r.highest_particle > 0.0)) r.highest_particle = elevation(s);
-    const int c = neighbours(i);
+    const int c = fluid_neighbours(P, cells, i, 2.0 * dp, 2 * min_neighbours);
     if (!have_connected && c >= min_neighbours) {
       r.connected = elevation(s);
       have_connected = true;

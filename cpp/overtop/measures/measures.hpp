@@ -18,8 +18,11 @@ double surface_at(const Particles& P, KernelType kernel, double h, double mass, 
                   double dp);
 
 /// The other fluid particles within `radius` (m) of particle i, counted up to `enough` (the
-/// count stops there). O(N): for the rare particle that needs it, not for every step's loop.
-int fluid_neighbours(const Particles& P, std::size_t i, double radius, int enough);
+/// count stops there), over the 3x3 cells of `cells` around it (binned at the step's start;
+/// radius at most the cell size less the particles' drift since): the run-up's test of a body of
+/// water against spray, and the driver's of an isolated particle.
+int fluid_neighbours(const Particles& P, const CellList& cells, std::size_t i, double radius,
+                     int enough);
 
 /// Run-up on a plane slope: the elevation above still water of the wetted line, i.e. of the slope
 /// surface at the furthest point s along the slope that the water reaches. Particles over the
