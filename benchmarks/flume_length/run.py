@@ -41,14 +41,10 @@ TAN_BETA = 0.1074  # Baldock et al. (2012): 1:9.31
 
 def lab_value(depth: float, height: float, freeboard: float | None) -> float | None:
     """The laboratory's R/d (no freeboard) or V in L/m (that freeboard) for this d and H."""
-    from overtop.validation.baldock2012 import load_rows
+    from overtop.validation.baldock2012 import find_row
 
-    kind = "runup" if freeboard is None else "overtopping"
-    for r in load_rows(kind):
-        if (abs(r.d - depth) < 1e-9 and abs(r.H - height) < 1e-9
-                and (freeboard is None or abs(r.Z - freeboard) < 1e-9)):
-            return r.lab
-    return None
+    row = find_row("runup" if freeboard is None else "overtopping", depth, height, freeboard)
+    return None if row is None else row.lab
 
 
 def toe_wave_volume(run: Any, depth: float, gauge_x: float = 0.0) -> tuple[float, float]:
@@ -67,8 +63,7 @@ def toe_wave_volume(run: Any, depth: float, gauge_x: float = 0.0) -> tuple[float
     hi = j + int(np.argmax(eta[j:] <= 0.0)) if (eta[j:] <= 0).any() else eta.size - 1
     height = gauge_crest(run, gauge_x).height
     c = (9.81 * (depth + height)) ** 0.5
-    seg = slice(lo, hi + 1)
-    volume = c * float(np.sum(0.5 * (eta[seg][1:] + eta[seg][:-1]) * np.diff(t[seg])))
+    volume = c * float(np.trapezoid(eta[lo:hi + 1], t[lo:hi + 1]))
     return volume, ExactSolitaryWave(height, depth).volume
 
 

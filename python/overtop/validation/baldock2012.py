@@ -80,11 +80,13 @@ def load_rows(kind: str) -> list[Row]:
     raise ValueError(f"kind: expected one of {KINDS}, got {kind!r}")
 
 
-def find_row(kind: str, depth: float, height: float) -> Row | None:
-    """The laboratory row of one kind with this d and H (m), if there is one (the first, for
-    overtopping rows, which are keyed by d and H too)."""
+def find_row(kind: str, depth: float, height: float,
+             freeboard: float | None = None) -> Row | None:
+    """The laboratory row of one kind with this d and H (m), if there is one; for overtopping
+    rows also with this freeboard Z (m) when given, else the first with d and H."""
     for r in load_rows(kind):
-        if abs(r.d - depth) < 1e-9 and abs(r.H - height) < 1e-9:
+        if (abs(r.d - depth) < 1e-9 and abs(r.H - height) < 1e-9
+                and (freeboard is None or (r.Z is not None and abs(r.Z - freeboard) < 1e-9))):
             return r
     return None
 
