@@ -25,6 +25,10 @@ class NeighbourList {
   /// pair loop needs no load of its kind): j = entry & kIndex.
   static constexpr std::uint32_t kNotFluid = 1u << 31;
   static constexpr std::uint32_t kIndex = kNotFluid - 1;
+  /// Every row may be read kPad entries past its end (into the next row's, or past the last
+  /// row into valid particle indices), so that a vectorised loop can run a row in whole vectors
+  /// and mask the lanes beyond it instead of finishing it one pair at a time.
+  static constexpr std::size_t kPad = 16;
 
   /// Which pairs are stored: all, or those with at least one fluid particle (kind[] == 0;
   /// wall-wall pairs do nothing in any interaction).

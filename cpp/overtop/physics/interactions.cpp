@@ -64,6 +64,19 @@ inline std::size_t longest_row(const NeighbourList::Segment& g) {
   return longest;
 }
 
+/// Floats in one vector register of the target (the width the pair loop's rows are padded to).
+#if defined(__AVX512F__)
+constexpr std::size_t kLanes = 16;
+#elif defined(__AVX__)
+constexpr std::size_t kLanes = 8;
+#else
+constexpr std::size_t kLanes = 4;
+#endif
+static_assert(kLanes <= NeighbourList::kPad);
+
+/// A row's length rounded up to whole vectors.
+inline std::size_t padded(std::size_t count) { return (count + kLanes - 1) / kLanes * kLanes; }
+
 /// Adds the j-side terms of one particle's pairs (computed by a vectorised loop into jx, jy, jd)
 /// to the segment's sums, indexed by particle (the j of a list are distinct).
 inline void scatter(const std::uint32_t* nb, std::size_t count, const float* jx, const float* jy,
@@ -106,6 +119,9 @@ inline void viscosity(const terms::Pair& q, const terms::Constants& k, bool wall
 /// in the list's skin, gets F = 0, so every term it feeds adds an exact zero; a term that applies
 /// to some pairs only is selected), the wall flag comes with the index, the constants are
 /// private copies, and the j's of one list are distinct, so the j-side additions do not collide.
+/// A row runs in whole vectors: the lanes past its end read the entries after it
+/// (NeighbourList::kPad) and are masked like pairs beyond the support, instead of a scalar
+/// remainder loop, which cost as much as the row's vector iterations for rows of ~18 pairs.
 template <class Shape, class Viscosity, class Diffusion, class Wall>
 Interaction::Result pair_loop(Particles& P, const Interaction::Work& w) {
   const kernels::Kernel<Shape> kernel(w.h);
@@ -145,7 +161,7 @@ Interaction::Result pair_loop(Particles& P, const Interaction::Work& w) {
       const NeighbourList::Segment& g = segments[s];
       const float support2 = kernel.support2;
       Interaction::Sums& S = sums[s];
-      const std::size_t longest = longest_row(g);
+      const std::size_t longest = padded(longest_row(g));
       if (J.ax.size() < longest) J.ax.resize(longest), J.ay.resize(longest), J.dr.resize(longest);
       float* const jx = J.ax.data();
       float* const jy = J.ay.data();
@@ -170,8 +186,9 @@ Interaction::Result pair_loop(Particles& P, const Interaction::Work& w) {
         float sxx_i = 0.0f, sxy_i = 0.0f, syy_i = 0.0f;  // tau_i / rho_i^2 (laminar+sps)
         if constexpr (kSps) sxx_i = sxx[i], sxy_i = sxy[i], syy_i = syy[i];
         if (kind[i] == kFluid) {
+          const std::size_t lanes = padded(count);
 #pragma omp simd reduction(+ : ax, ay, dr) reduction(max : vmax)
-          for (std::size_t t = 0; t < count; ++t) {
+          for (std::size_t t = 0; t < lanes; ++t) {
             const std::uint32_t entry = nb[t];
             const std::uint32_t j = entry & kIndex;
             const bool fluid_j = (entry & kNotFluid) == 0;
@@ -179,8 +196,9 @@ Interaction::Result pair_loop(Particles& P, const Interaction::Work& w) {
             q.dx = static_cast<float>(xi - x[j]);
             q.dy = static_cast<float>(yi - y[j]);
             q.r2 = q.dx * q.dx + q.dy * q.dy;
-            // In the sums: inside the support, and not a wall that acts by its own force below.
-            const bool sph = (q.r2 < support2) & (fluid_j | Wall::wall_as_fluid);
+            // In the sums: in the row (not a lane past its end), inside the support, and not a
+            // wall that acts by its own force below.
+            const bool sph = (t < count) & (q.r2 < support2) & (fluid_j | Wall::wall_as_fluid);
             const float Fk = kernel.F(std::sqrt(q.r2));
             q.F = sph ? Fk : 0.0f;
             q.dvx = ui - u[j];
@@ -224,14 +242,15 @@ Interaction::Result pair_loop(Particles& P, const Interaction::Work& w) {
         } else if constexpr (Wall::wall_as_fluid) {
           // A dynamic wall particle (its list holds only fluid): continuity on both, and the
           // pressure and wall viscosity on the fluid particle.
+          const std::size_t lanes = padded(count);
 #pragma omp simd reduction(+ : dr) reduction(max : vmax)
-          for (std::size_t t = 0; t < count; ++t) {
+          for (std::size_t t = 0; t < lanes; ++t) {
             const std::uint32_t j = nb[t] & kIndex;
             terms::Pair q;
             q.dx = static_cast<float>(xi - x[j]);
             q.dy = static_cast<float>(yi - y[j]);
             q.r2 = q.dx * q.dx + q.dy * q.dy;
-            const bool sph = q.r2 < support2;
+            const bool sph = (t < count) & (q.r2 < support2);
             const float Fk = kernel.F(std::sqrt(q.r2));
             q.F = sph ? Fk : 0.0f;
             q.dvx = ui - u[j];
@@ -356,7 +375,7 @@ float sps_pass(const Particles& P, const Interaction::SpsWork& w) {
       const NeighbourList::Segment& g = segments[s];
       const float support2 = kernel.support2;
       Interaction::GradientSums& S = sums[s];
-      const std::size_t longest = longest_row(g);
+      const std::size_t longest = padded(longest_row(g));
       for (auto* a : {&J.xx, &J.xy, &J.yx, &J.yy})
         if (a->size() < longest) a->resize(longest);
       const std::size_t span = g.span_end - g.first, o = g.first;
@@ -372,14 +391,16 @@ float sps_pass(const Particles& P, const Interaction::SpsWork& w) {
         const double xi = x[i], yi = y[i];
         const float ui = u[i], vi = v[i], vol_i = vol[i];
         float gxx = 0.0f, gxy = 0.0f, gyx = 0.0f, gyy = 0.0f;  // d u/dx, du/dy, dv/dx, dv/dy
+        const std::size_t lanes = padded(count);
 #pragma omp simd reduction(+ : gxx, gxy, gyx, gyy)
-        for (std::size_t t = 0; t < count; ++t) {
+        for (std::size_t t = 0; t < lanes; ++t) {
           const std::uint32_t entry = nb[t];
           const std::uint32_t j = entry & kIndex;
           const auto dx = static_cast<float>(xi - x[j]), dy = static_cast<float>(yi - y[j]);
           const float r2 = dx * dx + dy * dy;
           const float Fk = kernel.F(std::sqrt(r2));
-          const float F = ((r2 < support2) & ((entry & kNotFluid) == 0)) ? Fk : 0.0f;  // 1/m^4
+          const bool in = (t < count) & (r2 < support2) & ((entry & kNotFluid) == 0);
+          const float F = in ? Fk : 0.0f;  // 1/m^4
           const float du = (u[j] - ui) * F, dv = (v[j] - vi) * F;
           const float vol_j = vol[j];
           gxx += vol_j * du * dx, gxy += vol_j * du * dy;
