@@ -12,15 +12,37 @@ import pytest
 RHO0, G = 1000.0, 9.81
 
 
+_RUNS: dict[tuple[str, float], overtop.Run] = {}
+
+
+def _tank(tmp_path_factory: pytest.TempPathFactory, boundary: str, end_time: float
+          ) -> overtop.Run:
+    """The tank with the given wall model, run once per module for each end time (s)."""
+    if (boundary, end_time) not in _RUNS:
+        path = Path(__file__).resolve().parent.parent / "cases/validation/hydrostatic_tank.toml"
+        case = tomllib.loads(path.read_text())
+        case.setdefault("numerics", {})["boundary"] = boundary
+        out = tmp_path_factory.mktemp("tank") / f"tank_{boundary}_{end_time:g}s.h5"
+        _RUNS[boundary, end_time] = overtop.simulate(case, output=out, end_time=end_time)
+    return _RUNS[boundary, end_time]
+
+
 @pytest.fixture(scope="module", params=["dbc", "mdbc"])
 def tank_run(tmp_path_factory: pytest.TempPathFactory, request: pytest.FixtureRequest
              ) -> overtop.Run:
-    """The tank with dynamic boundary particles and with the modified DBC (ghost nodes)."""
-    path = Path(__file__).resolve().parent.parent / "cases/validation/hydrostatic_tank.toml"
-    case = tomllib.loads(path.read_text())
-    case.setdefault("numerics", {})["boundary"] = request.param
-    out = tmp_path_factory.mktemp("tank") / f"tank_{request.param}.h5"
-    return overtop.simulate(case, output=out, end_time=2.0)
+    """The tank with dynamic boundary particles and with the modified DBC (ghost nodes), 2 s."""
+    return _tank(tmp_path_factory, request.param, 2.0)
+
+
+@pytest.fixture(scope="module", params=[("dbc", 2.0), ("mdbc", 3.0)], ids=["dbc", "mdbc"])
+def settling_run(tmp_path_factory: pytest.TempPathFactory, request: pytest.FixtureRequest
+                 ) -> overtop.Run:
+    """The tank long enough to see its start-up ringing decay: 2 s with DBC, 3 s with the
+    modified DBC. The latter's ringing peaks at about 1 s and takes about as long again to
+    halve: at 2 s it sat at 0.49-0.50 of its peak, on either side of the decay test's bound by
+    rounding alone (0.494 before the pair loop's rows went to whole vectors, 0.503 after), and
+    at 3 s at 0.16-0.18 on both engines."""
+    return _tank(tmp_path_factory, *request.param)
 
 
 def test_pressure_is_hydrostatic(tank_run: overtop.Run) -> None:
@@ -47,10 +69,10 @@ def test_mass_is_conserved_exactly(tank_run: overtop.Run) -> None:
     assert np.all(m == m[0])
 
 
-def test_kinetic_energy_decays(tank_run: overtop.Run) -> None:
-    """The start-up ringing dies down: the last tenth's mean kinetic energy is below the peak's
-    tenth and tiny against the potential energy scale rho0 g H^2 L / 2."""
-    ek = tank_run.series["kinetic_energy"]
+def test_kinetic_energy_decays(settling_run: overtop.Run) -> None:
+    """The start-up ringing dies down: the last tenth's mean kinetic energy is below half the
+    peak and tiny against the potential energy scale rho0 g H^2 L / 2."""
+    ek = settling_run.series["kinetic_energy"]
     n = len(ek) // 10
     assert ek[-n:].mean() < 0.5 * ek.max()
     assert ek[-n:].mean() < 1e-4 * 0.5 * RHO0 * G * 0.3**2 * 0.5

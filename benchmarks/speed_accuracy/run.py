@@ -68,7 +68,7 @@ def plot() -> Path:
 
     with RESULTS.open() as f:
         rows = [r for r in csv.DictReader(f) if r["error_pct"] and r["wall_time_s"]]
-    fig, ax = plt.subplots(figsize=(6.5, 4.2))
+    fig, ax = plt.subplots(figsize=(10.0, 4.8))
     groups: dict[tuple[str, str, str, str, str], list[dict[str, str]]] = {}
     for r in rows:
         extra = json.loads(r.get("numerics") or "{}")
@@ -80,7 +80,8 @@ def plot() -> Path:
         more = ", ".join(f"{k} {v}" for k, v in json.loads(extra).items())
         pts.sort(key=lambda r: float(r["wall_time_s"]))
         ax.plot([float(r["wall_time_s"]) for r in pts], [float(r["error_pct"]) for r in pts],
-                "o-", label=f"{kind} row {row}, coefsound {cs}, {boundary}"
+                "s--" if kind == "overtopping" else "o-",
+                label=f"{kind} row {row}, coefsound {cs}, {boundary}"
                 + (f", {more}" if more else ""))
         for r in pts:
             ax.annotate(f"dp {float(r['dp']) * 1000:g} mm",
@@ -91,7 +92,7 @@ def plot() -> Path:
     ax.set_xlabel("wall time per case, 1 thread (s)")
     ax.set_ylabel("error against the laboratory (%)")
     ax.set_title("Baldock et al. (2012): error vs wall time")
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5))
     fig.tight_layout()
     out = HERE / "plot.png"
     fig.savefig(out, dpi=120)
