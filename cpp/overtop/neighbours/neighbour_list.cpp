@@ -47,8 +47,8 @@ void NeighbourList::build(const CellList& cells, const std::vector<double>& x,
       std::size_t candidates = 0;
       cells.for_each_forward_range(i, reach,
                                    [&](std::size_t b, std::size_t e) { candidates += e - b; });
-      if (g.index.size() < count + candidates + kPad)  // grow by a quarter: memory is the budget
-        g.index.resize(std::max(count + candidates + kPad, g.index.size() + g.index.size() / 4));
+      if (g.index.size() < count + candidates)  // grow by a quarter: memory is the budget here
+        g.index.resize(std::max(count + candidates, g.index.size() + g.index.size() / 4));
       std::uint32_t* out = g.index.data();
       const std::size_t first = count;
       const bool any = all | fluid_i;  // else only fluid partners
@@ -72,8 +72,9 @@ void NeighbourList::build(const CellList& cells, const std::vector<double>& x,
         g.span_end = std::max<std::size_t>(g.span_end, (out[count - 1] & kIndex) + 1);
     }
     g.start[g.last - g.first] = static_cast<std::uint32_t>(count);
+    // The kPad entries after the last row (particle 0: any valid index).
     if (g.index.size() < count + kPad) g.index.resize(count + kPad);
-    std::fill_n(g.index.data() + count, kPad, 0u);  // particle 0: any valid index
+    std::fill_n(g.index.data() + count, kPad, 0u);
   }
 }
 
