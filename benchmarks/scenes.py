@@ -96,12 +96,12 @@ def dam_break(n: int, coefh: float = COEFH_DAM, end_time: float = 1.0) -> dict[s
 
 
 def beach(n: int, coefh: float = COEFH_FLUME, end_time: float = 1.0,
-          viscosity: dict[str, Any] | None = None) -> dict[str, Any]:
+          viscosity: dict[str, Any] | None = None, boundary: str = "dbc") -> dict[str, Any]:
     """Baldock et al. (2012) solitary wave on a 1:9.31 beach with about n particles."""
     from overtop.scenes import solitary_beach
 
-    numerics = dict(NUMERICS, coefh=coefh)
-    name = f"bench_beach_{n}"
+    numerics = dict(NUMERICS, coefh=coefh, boundary=boundary)
+    name = f"bench_beach_{n}" if boundary == "dbc" else f"bench_beach_{boundary}_{n}"
     if viscosity is not None:
         numerics["viscosity"] = viscosity
         name = f"bench_beach_{viscosity['scheme'].replace('+', '_')}_{n}"
@@ -130,4 +130,10 @@ def beach_sps(n: int) -> dict[str, Any]:
     return beach(n, viscosity={"scheme": "laminar+sps"})
 
 
-SCENES = {"dam_break": dam_break, "beach": beach, "beach_sps": beach_sps}
+def beach_mdbc(n: int) -> dict[str, Any]:
+    """The beach with the validation template's walls: mDBC ghost nodes + the log-law wall
+    function (docs/validation.md §4), where the wall models cost as much as half the pair loop."""
+    return beach(n, boundary="mdbc")
+
+
+SCENES = {"dam_break": dam_break, "beach": beach, "beach_sps": beach_sps, "beach_mdbc": beach_mdbc}
