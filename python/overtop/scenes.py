@@ -185,12 +185,11 @@ def solitary_beach(
     if piston:
         # The bed runs on behind the paddle (it slides over it); the paddle is its own wall.
         walls = [[x_left - 4 * dp, 0.0]] + walls[2:]
-    if freeboard is not None:
-        # The crest edge and a face down to the bed level: the structure is closed, so water
-        # that has passed the crest falls into the sink and cannot run back under the slope
-        # (a short face let a film clinging to it wrap round its foot and back across the
-        # control section, which counted it out again).
-        walls.append([geo.x_top, -2 * dp])
+    # A truncated beach ends at its crest edge, with no face behind it. Water that passes the
+    # edge falls freely into the sink below (measure.overtopping.sink_below), as the laboratory's
+    # ventilated nappe fell into its tank. A wall face there, with no air phase beneath the
+    # nappe, held the slow film at the edge (the fluid's tension pulls it onto the face's wall
+    # particles): 6-18 points of the overtopping on 4 rows (docs/validation.md §4.7).
     far = x_left / 2 if piston else geo.crest_x
     measure: dict[str, Any] = {
         "gauges": [round(far, 6), round(far / 2, 6), 0.0],
@@ -203,8 +202,8 @@ def solitary_beach(
     }
     if freeboard is not None:
         # Water past the crest edge that has fallen below the crest is in the collection tank:
-        # it is retired there, so it can neither run back across the section down the face
-        # nor creep under the structure, and the scene does not simulate the tank.
+        # it is retired there, so it can neither run back across the section nor creep under
+        # the slope's end, and the scene does not simulate the tank.
         measure["overtopping"] = {"x": round(geo.x_top, 6), "sink_below": round(geo.y_top, 6)}
     label = name or (
         f"beach_d{depth:g}_H{height:g}" + (f"_Z{freeboard:g}" if freeboard is not None else "")
