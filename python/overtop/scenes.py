@@ -187,9 +187,9 @@ def solitary_beach(
         walls = [[x_left - 4 * dp, 0.0]] + walls[2:]
     # A truncated beach ends at its crest edge, with no face behind it. Water that passes the
     # edge falls freely into the sink below (measure.overtopping.sink_below), as the laboratory's
-    # ventilated nappe fell into its tank. A wall face there, with no air phase beneath the
-    # nappe, held the slow film at the edge (the fluid's tension pulls it onto the face's wall
-    # particles): 6-18 points of the overtopping on 4 rows (docs/validation.md §4.7).
+    # ventilated nappe fell into its tank. A wall face there (the model has no air to hold the
+    # nappe off it) kept the slow film of the wave's tail on the edge: at 14 mm the mean
+    # overtopping error went from -17.7 to -10.8 % without it (docs/validation.md §4.7).
     far = x_left / 2 if piston else geo.crest_x
     measure: dict[str, Any] = {
         "gauges": [round(far, 6), round(far / 2, 6), 0.0],
