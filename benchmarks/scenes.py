@@ -132,7 +132,8 @@ def beach_sps(n: int) -> dict[str, Any]:
 
 def beach_mdbc(n: int) -> dict[str, Any]:
     """The beach with the validation template's walls: mDBC ghost nodes + the log-law wall
-    function (docs/validation.md §4), where the wall models cost as much as half the pair loop."""
+    function (docs/validation.md §4): there the wall models take about 40 % as long as the pair
+    loop (docs/performance.md, session 11)."""
     return beach(n, boundary="mdbc")
 
 
