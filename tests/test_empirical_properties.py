@@ -10,7 +10,7 @@ from collections.abc import Callable
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from overtop import empirical as emp
 
@@ -110,13 +110,19 @@ def test_discharge_decreases_with_freeboard_at_and_below_zero(name: str, cot_max
 @given(H=heights, s=steepness, rc=st.floats(-3.0, 8.0), cot=st.floats(0.5, 10.0),
        gb=st.floats(0.6, 1.0), gh=st.floats(0.5, 1.0), gf=st.floats(0.4, 1.0),
        gbeta=st.floats(0.7, 1.0), design=st.booleans(), regime=st.sampled_from(["switch", "min"]))
+@example(H=0.2, s=0.029296875, rc=3.5625, cot=9.0, gb=1.0, gh=0.5, gf=0.4921875, gbeta=0.71875,
+         design=True, regime="switch")  # q underflows to a subnormal (found by hypothesis)
 def test_vdmj_two_written_forms_agree(H, s, rc, cot, gb, gh, gf, gbeta, design, regime) -> None:
     kw = dict(gamma_b=gb, gamma_h=gh, gamma_f=gf, gamma_beta=gbeta, regime=regime,
               coefficients="VdMJ1995-design" if design else "VdMJ1995-mean")
     T = period(H, s)
     a = quiet(lambda: emp.vandermeer_janssen1995(H, T, rc, cot, form="steepness", **kw).q)
     b = quiet(lambda: emp.vandermeer_janssen1995(H, T, rc, cot, form="iribarren", **kw).q)
-    assert a == pytest.approx(b, rel=1e-12, abs=0)
+    # Relative agreement means something only for normal floats: a discharge that underflows
+    # below the smallest normal (~2.2e-308 m3/s/m, e.g. H = 0.2 m, Rc = 3.6 m) keeps a few
+    # significant digits, and the two forms' last one may differ there (7.30036e-319 against
+    # 7.3003e-319, one subnormal step).
+    assert a == pytest.approx(b, rel=1e-12, abs=np.finfo(float).tiny)
 
 
 @pytest.mark.parametrize("name", sorted(METHODS))
