@@ -101,10 +101,12 @@ def beach(n: int, coefh: float = COEFH_FLUME, end_time: float = 1.0,
     from overtop.scenes import solitary_beach
 
     numerics = dict(NUMERICS, coefh=coefh, boundary=boundary)
-    name = f"bench_beach_{n}" if boundary == "dbc" else f"bench_beach_{boundary}_{n}"
     if viscosity is not None:
         numerics["viscosity"] = viscosity
-        name = f"bench_beach_{viscosity['scheme'].replace('+', '_')}_{n}"
+    # what differs from the DBC beach with artificial viscosity, then the size
+    variant = ([viscosity["scheme"].replace("+", "_")] if viscosity is not None else []) + (
+        [boundary] if boundary != "dbc" else [])
+    name = "_".join(["bench_beach", *variant, str(n)])
 
     def make(dp: float) -> dict[str, Any]:
         # the Rayleigh wave, as in every recorded row (the template's exact wave has a shorter
