@@ -4,10 +4,13 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
+#include <random>
 #include <vector>
 
 #include "overtop/boundaries/ghost_nodes.hpp"
+#include "overtop/boundaries/node_list.hpp"
 #include "overtop/neighbours/cell_list.hpp"
 #include "overtop/particles/particles.hpp"
 
@@ -24,6 +27,8 @@ struct Bed {
   Particles P;
   std::unique_ptr<boundaries::GhostNodes> ghosts;
   std::unique_ptr<CellList> cells;
+  std::int32_t first_wall = 0;
+  std::vector<float> gx, gy;  // the ghost nodes' offsets
 };
 
 template <class Rho>
@@ -48,6 +53,7 @@ Bed make_bed(int fluid_rows, int layers, Rho rho) {
     }
   b.ghosts = std::make_unique<boundaries::GhostNodes>(KernelType::WendlandC2, kH, kRho0 * kDp * kDp,
                                                       kRho0, first_wall, gx, gy);
+  b.first_wall = first_wall, b.gx = gx, b.gy = gy;
   b.cells = std::make_unique<CellList>(-0.1, 0.5, -0.1, 0.3, 2.0 * kH);
   const auto order = b.cells->bin(b.P.x, b.P.y);
   b.P.permute(std::vector<std::size_t>(order.begin(), order.end()));
@@ -71,6 +77,45 @@ TEST_CASE("mDBC ghost nodes extrapolate a linear density field exactly") {
     ++checked;
   }
   CHECK(checked == 3 * 20);
+}
+
+TEST_CASE("mDBC ghost nodes: the node list gives the cells' scan to the bit, and says when stale") {
+  // A curved density field and a jittered fluid, so that every neighbour set gives other sums.
+  auto rho = [](double y) { return kRho0 + 40.0 * y + 900.0 * y * y; };
+  Bed b = make_bed(12, 3, rho);
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> jitter(-0.3 * kDp, 0.3 * kDp);
+  for (std::size_t i = 0; i < b.P.size(); ++i)
+    if (b.P.is_fluid(i)) b.P.x[i] += jitter(gen), b.P.y[i] += jitter(gen);
+  const auto order = b.cells->bin(b.P.x, b.P.y);
+  b.P.permute(std::vector<std::size_t>(order.begin(), order.end()));
+  boundaries::NodeList nodes(KernelType::WendlandC2, kH, b.first_wall, b.gx, b.gy,
+                             std::numeric_limits<double>::infinity());
+  // The wall densities from the list and from the scan of `reach` cells: how many differ.
+  auto differ = [&](int reach) {
+    Particles listed = b.P;
+    b.ghosts->apply(listed, *b.cells, reach, &nodes);
+    b.ghosts->apply(b.P, *b.cells, reach);
+    int n = 0;
+    for (std::size_t i = 0; i < b.P.size(); ++i) n += listed.rho[i] != b.P.rho[i];
+    return n;
+  };
+  // The list's skin: the cells' side less the support (2 h for Wendland C2).
+  const double skin = b.cells->cell_size() - 2.0 * kH;
+  CHECK(nodes.update(b.P, *b.cells));  // built at the binning
+  CHECK(differ(1) == 0);
+  // Every fluid particle towards the bed by 0.4 skin (the wall stays): the list still covers.
+  for (std::size_t i = 0; i < b.P.size(); ++i)
+    if (b.P.is_fluid(i)) b.P.y[i] -= 0.4 * skin;
+  CHECK(nodes.update(b.P, *b.cells));
+  CHECK(differ(1) == 0);
+  // By 6 skins in all (a spacing): water from beyond the list's radius is now well inside the
+  // support (near its edge W is below a float's resolution of rho), so the list misses it and
+  // must say so; the driver then scans two cells around, as it does once particles drift far.
+  for (std::size_t i = 0; i < b.P.size(); ++i)
+    if (b.P.is_fluid(i)) b.P.y[i] -= 5.6 * skin;
+  CHECK_FALSE(nodes.update(b.P, *b.cells));
+  CHECK(differ(2) > 0);
 }
 
 TEST_CASE("mDBC ghost nodes: Shepard under a film, rho0 with no fluid, never below rho0") {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "overtop/boundaries/node_list.hpp"
 #include "overtop/boundaries/wall_shear.hpp"
 #include "overtop/neighbours/cell_list.hpp"
 #include "overtop/particles/particles.hpp"
@@ -93,6 +94,13 @@ TEST_CASE("wall function: the force on a sheet flow is tau times the wetted leng
         CHECK(P.ay == ay1);
       }
       omp_set_num_threads(default_threads);
+      // The same, to the bit, from the list of the fluid near each node (boundaries/node_list).
+      boundaries::NodeList nodes(KernelType::WendlandC2, h, first_wall, gx, gy, 2.0 * dp);
+      REQUIRE(nodes.update(P, cells));
+      P.ax.assign(P.size(), 0.0f), P.ay.assign(P.size(), 0.0f);
+      shear.apply(P, cells, 1, &nodes);
+      CHECK(P.ax == ax1);
+      CHECK(P.ay == ay1);
       double fx = 0.0, fy = 0.0;
       for (std::size_t i = 0; i < P.size(); ++i)
         if (P.is_fluid(i)) fx += kRho0 * dp * dp * P.ax[i], fy += kRho0 * dp * dp * P.ay[i];

@@ -3,8 +3,10 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <utility>
 
+#include "boundaries/node_list.hpp"
 #include "kernels/kernels.hpp"
 #include "neighbours/cell_list.hpp"
 #include "particles/particles.hpp"
@@ -31,12 +33,14 @@ double GhostNodes::ghost_y(const Particles& P, std::size_t i) const {
   return P.y[i] + offset_y_[static_cast<std::size_t>(P.id[i] - first_id_)];
 }
 
-void GhostNodes::apply(Particles& P, const CellList& cells, int reach) const {
-  fn_(*this, P, cells, reach);
+void GhostNodes::apply(Particles& P, const CellList& cells, int reach,
+                       const NodeList* nodes) const {
+  fn_(*this, P, cells, reach, nodes);
 }
 
 template <class Shape>
-void GhostNodes::apply_with(const GhostNodes& g, Particles& P, const CellList& cells, int reach) {
+void GhostNodes::apply_with(const GhostNodes& g, Particles& P, const CellList& cells, int reach,
+                            const NodeList* nodes) {
   const kernels::Kernel<Shape> kernel(g.h_);
   const double m = g.mass_;
   const auto rho0 = static_cast<float>(g.rho0_);
@@ -50,21 +54,26 @@ void GhostNodes::apply_with(const GhostNodes& g, Particles& P, const CellList& c
     const double xg = P.x[b] + ox, yg = P.y[b] + oy;
     Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
     Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
-    cells.for_each_range(xg, yg, reach, [&](std::size_t first, std::size_t last) {
-      for (std::size_t j = first; j < last; ++j) {
-        if (!P.is_fluid(j)) continue;
-        const double dx = P.x[j] - xg, dy = P.y[j] - yg, r2 = dx * dx + dy * dy;
-        if (r2 >= support2) continue;
-        const double r = std::sqrt(r2);
-        const double W = kernel.W(static_cast<float>(r));
-        const double F = kernel.F(static_cast<float>(r));
-        const double V = m / P.rho[j];
-        const Eigen::Vector3d row(W, -dx * F, -dy * F);  // W and grad_g W = (x_g - x_j) F
-        const Eigen::Vector3d col(1.0, dx, dy);
-        A.noalias() += V * row * col.transpose();
-        rhs += m * row;
-      }
-    });
+    auto add = [&](std::size_t j) {
+      if (!P.is_fluid(j)) return;
+      const double dx = P.x[j] - xg, dy = P.y[j] - yg, r2 = dx * dx + dy * dy;
+      if (r2 >= support2) return;
+      const double r = std::sqrt(r2);
+      const double W = kernel.W(static_cast<float>(r));
+      const double F = kernel.F(static_cast<float>(r));
+      const double V = m / P.rho[j];
+      const Eigen::Vector3d row(W, -dx * F, -dy * F);  // W and grad_g W = (x_g - x_j) F
+      const Eigen::Vector3d col(1.0, dx, dy);
+      A.noalias() += V * row * col.transpose();
+      rhs += m * row;
+    };
+    if (nodes) {
+      for (const std::uint32_t* j = nodes->begin(b); j != nodes->end(b); ++j) add(*j);
+    } else {
+      cells.for_each_range(xg, yg, reach, [&](std::size_t first, std::size_t last) {
+        for (std::size_t j = first; j < last; ++j) add(j);
+      });
+    }
     float rho_b = rho0;
     if (std::fabs(A.determinant()) >= kDeterminantLimit) {
       const Eigen::Vector3d s = A.partialPivLu().solve(rhs);  // rho_g, d rho/dx, d rho/dy

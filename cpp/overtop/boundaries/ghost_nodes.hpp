@@ -13,6 +13,8 @@ struct Particles;
 
 namespace boundaries {
 
+class NodeList;
+
 /// Modified dynamic boundary condition (mDBC), English et al. (2021), Comp. Part. Mech. 9, 1-15.
 /// Each wall particle b has a ghost node g mirrored across the wall's surface into the fluid,
 /// x_g = x_b + 2 d_b n_b (d_b its depth behind the surface, n_b the normal into the fluid). At g
@@ -34,10 +36,12 @@ class GhostNodes {
   GhostNodes(KernelType kernel, double h, double mass, double rho0, std::int32_t first_id,
              std::vector<float> offset_x, std::vector<float> offset_y);
 
-  /// Sets rho of every wall particle from its ghost node; `cells` must describe P's current
-  /// order, searched `reach` cells around each node (1 while the particles have drifted less
-  /// than the cells' skin since the binning).
-  void apply(Particles& P, const CellList& cells, int reach = 1) const;
+  /// Sets rho of every wall particle from its ghost node, summing over the node's candidates
+  /// in `nodes` (built with these offsets, and covering: NodeList::update) or, if null, over
+  /// the `reach` cells around it (1 while the particles have drifted less than the cells' skin
+  /// since the binning); `cells` must describe P's current order. Both give the same result.
+  void apply(Particles& P, const CellList& cells, int reach = 1,
+             const NodeList* nodes = nullptr) const;
 
   /// Where the ghost node of wall particle i sits (m), for tests and output.
   double ghost_x(const Particles& P, std::size_t i) const;
@@ -45,9 +49,10 @@ class GhostNodes {
 
  private:
   template <class Shape>
-  static void apply_with(const GhostNodes& g, Particles& P, const CellList& cells, int reach);
+  static void apply_with(const GhostNodes& g, Particles& P, const CellList& cells, int reach,
+                         const NodeList* nodes);
 
-  using Fn = void (*)(const GhostNodes&, Particles&, const CellList&, int);
+  using Fn = void (*)(const GhostNodes&, Particles&, const CellList&, int, const NodeList*);
   Fn fn_;
   double h_, mass_, rho0_;
   std::int32_t first_id_;

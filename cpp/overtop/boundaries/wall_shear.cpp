@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "boundaries/node_list.hpp"
 #include "kernels/kernels.hpp"
 #include "neighbours/cell_list.hpp"
 #include "particles/particles.hpp"
@@ -47,12 +48,13 @@ double WallShear::friction_velocity(double u_t, double y) const {
   return us;
 }
 
-void WallShear::apply(Particles& P, const CellList& cells, int reach) {
-  fn_(*this, P, cells, reach);
+void WallShear::apply(Particles& P, const CellList& cells, int reach, const NodeList* nodes) {
+  fn_(*this, P, cells, reach, nodes);
 }
 
 template <class Shape>
-void WallShear::apply_with(WallShear& s, Particles& P, const CellList& cells, int reach) {
+void WallShear::apply_with(WallShear& s, Particles& P, const CellList& cells, int reach,
+                           const NodeList* nodes) {
   const kernels::Kernel<Shape> kernel(s.h_);
   const double support2 = static_cast<double>(kernel.support2);
   const double mass = s.rho0_ * s.dp_ * s.dp_;  // kg/m
@@ -81,18 +83,23 @@ void WallShear::apply_with(WallShear& s, Particles& P, const CellList& cells, in
       const double xg = P.x[b] + ox, yg = P.y[b] + oy;
       near.clear(), weight.clear();
       double sw = 0.0, su = 0.0, sv = 0.0, nearest2 = support2;
-      cells.for_each_range(xg, yg, reach, [&](std::size_t first, std::size_t last) {
-        for (std::size_t j = first; j < last; ++j) {
-          if (!P.is_fluid(j)) continue;
-          const double dx = P.x[j] - xg, dy = P.y[j] - yg, r2 = dx * dx + dy * dy;
-          if (r2 >= support2) continue;
-          nearest2 = std::min(nearest2, r2);
-          const double w = kernel.W(static_cast<float>(std::sqrt(r2))) * mass / P.rho[j];
-          near.push_back(static_cast<std::uint32_t>(j));
-          weight.push_back(static_cast<float>(w));
-          sw += w, su += w * P.u[j], sv += w * P.v[j];
-        }
-      });
+      auto add = [&](std::size_t j) {
+        if (!P.is_fluid(j)) return;
+        const double dx = P.x[j] - xg, dy = P.y[j] - yg, r2 = dx * dx + dy * dy;
+        if (r2 >= support2) return;
+        nearest2 = std::min(nearest2, r2);
+        const double w = kernel.W(static_cast<float>(std::sqrt(r2))) * mass / P.rho[j];
+        near.push_back(static_cast<std::uint32_t>(j));
+        weight.push_back(static_cast<float>(w));
+        sw += w, su += w * P.u[j], sv += w * P.v[j];
+      };
+      if (nodes) {
+        for (const std::uint32_t* j = nodes->begin(b); j != nodes->end(b); ++j) add(*j);
+      } else {
+        cells.for_each_range(xg, yg, reach, [&](std::size_t first, std::size_t last) {
+          for (std::size_t j = first; j < last; ++j) add(j);
+        });
+      }
       // Only a wetted wall: fluid within a spacing of the node (y = dp/2 in front of the wall),
       // so that a film one particle thick drags on the bed under it, and the tip of a film on
       // about the length it covers.

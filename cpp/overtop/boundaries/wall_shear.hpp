@@ -13,6 +13,8 @@ struct Particles;
 
 namespace boundaries {
 
+class NodeList;
+
 /// Wall shear stress from the law of the wall (Launder & Spalding 1974, Comput. Methods Appl.
 /// Mech. Eng. 3, 269-289), for walls whose boundary layer the particles cannot resolve (a swash
 /// film a few spacings thick). For each wall particle of the first layer (its depth behind the
@@ -38,17 +40,20 @@ class WallShear {
             const std::vector<float>& offset_y);
 
   /// Adds the shear accelerations to P.ax, P.ay of the fluid particles (after the pair loop), on
-  /// all threads, with the same result on any number of them.
-  void apply(Particles& P, const CellList& cells, int reach = 1);
+  /// all threads, with the same result on any number of them. The fluid near each node is
+  /// taken from `nodes` (built with the same offsets, and covering: NodeList::update) or, if
+  /// null, from the `reach` cells around it, with the same result.
+  void apply(Particles& P, const CellList& cells, int reach = 1, const NodeList* nodes = nullptr);
 
   /// u* (m/s) for the tangential speed u_t (m/s) at distance y (m) from the wall.
   double friction_velocity(double u_t, double y) const;
 
  private:
   template <class Shape>
-  static void apply_with(WallShear& s, Particles& P, const CellList& cells, int reach);
+  static void apply_with(WallShear& s, Particles& P, const CellList& cells, int reach,
+                         const NodeList* nodes);
 
-  using Fn = void (*)(WallShear&, Particles&, const CellList&, int);
+  using Fn = void (*)(WallShear&, Particles&, const CellList&, int, const NodeList*);
   Fn fn_;
   double h_, dp_, rho0_, nu_, roughness_;
   std::int32_t first_id_;

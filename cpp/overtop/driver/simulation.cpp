@@ -228,7 +228,13 @@ void Simulation::build_scene() {
                                                           nm.wall_roughness, next_id, gx, gy);
   if (nm.boundary == BoundaryType::MDBC)
     ghost_nodes_ = std::make_unique<boundaries::GhostNodes>(nm.kernel, res_.h, res_.mass, c.rho0,
-                                                            next_id, std::move(gx), std::move(gy));
+                                                            next_id, gx, gy);
+  // The fluid near the nodes: every layer's for the ghost nodes, the first layer's (nodes
+  // under 2 dp from their particle) for the wall function alone.
+  if (wall_shear_ || ghost_nodes_)
+    nodes_ = std::make_unique<boundaries::NodeList>(
+        nm.kernel, res_.h, next_id, std::move(gx), std::move(gy),
+        ghost_nodes_ ? std::numeric_limits<double>::infinity() : 2.0 * dp);
   for (std::size_t k = 0; k < walls.pos.size(); ++k) {
     const bool moving = c.walls[walls.wall[k]].motion != MotionType::None;
     rest_x_[next_id] = walls.pos[k].x();
@@ -415,10 +421,14 @@ void Simulation::equation_of_state() {
 
 InteractionStats Simulation::evaluate() {
   const int reach = interaction_->cell_reach();
-  if (ghost_nodes_) ghost_nodes_->apply(P_, *cells_, reach);
+  // The wall models' candidates: the list of the fluid near each node while it covers, else
+  // the cells around it (the same sums either way).
+  const boundaries::NodeList* nodes =
+      nodes_ && nodes_->update(P_, *cells_) ? nodes_.get() : nullptr;
+  if (ghost_nodes_) ghost_nodes_->apply(P_, *cells_, reach, nodes);
   equation_of_state();
   const InteractionStats stats = interaction_->compute(P_, *cells_);
-  if (wall_shear_) wall_shear_->apply(P_, *cells_, reach);
+  if (wall_shear_) wall_shear_->apply(P_, *cells_, reach, nodes);
   return stats;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "boundaries/ghost_nodes.hpp"
+#include "boundaries/node_list.hpp"
 #include "boundaries/wall_shear.hpp"
 #include "case/case.hpp"
 #include "integrators/integrators.hpp"
@@ -157,6 +158,7 @@ class Simulation {
   std::unique_ptr<Interaction> interaction_;
   std::unique_ptr<boundaries::GhostNodes> ghost_nodes_;  // the modified DBC's wall densities
   std::unique_ptr<boundaries::WallShear> wall_shear_;    // the wall function's bed friction
+  std::unique_ptr<boundaries::NodeList> nodes_;          // the fluid near their nodes
   std::unique_ptr<Integrator> integrator_;
   std::unique_ptr<waves::Paddle> paddle_;    // the wavemaker's signal, if any
   std::vector<waves::DampingZone> damping_;  // [[damping]] zones, applied after each step
