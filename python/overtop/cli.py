@@ -1,4 +1,4 @@
-"""The ``overtop`` command: run, validate, params, formulas, sweep, report."""
+"""The ``overtop`` command: run, validate, params, runup, validation, formulas, sweep, report."""
 
 from __future__ import annotations
 
@@ -49,6 +49,47 @@ def _cmd_params(args: argparse.Namespace) -> int:
     else:
         for p in table:
             print(f"{p['key']:40s} {p['default']:>14s} {p['unit']:8s} {p['allowed']}")
+    return 0
+
+
+def _int_list(text: str, key: str) -> list[int]:
+    try:
+        return [int(v) for v in text.split(",") if v.strip()]
+    except ValueError as e:
+        raise ValueError(f"{key}: comma-separated integers expected, got {text!r}") from e
+
+
+def _float_list(text: str, key: str) -> list[float]:
+    try:
+        return [float(v) for v in text.split(",") if v.strip()]
+    except ValueError as e:
+        raise ValueError(f"{key}: comma-separated numbers expected, got {text!r}") from e
+
+
+def _cmd_runup(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from .analysis.runup import runup_sensitivity
+    from .results import Run
+
+    run = Run(args.result)
+    r = runup_sensitivity(
+        run, ranks=_int_list(args.ranks, "--ranks"),
+        neighbours=_int_list(args.neighbours, "--neighbours"),
+        depths=_float_list(args.depths, "--depths"),
+        bin_width=None if args.bin_width is None else args.bin_width * float(run.attrs["dp"]))
+    depth = float(run.attrs.get("wave_depth", 0.0))
+    if args.json:
+        print(json.dumps({"result": str(run.path), "wave_depth_m": depth, "runup_m": r},
+                         indent=2))
+        return 0
+    interval = float(np.diff(run.snapshot_times).max()) if run.n_snapshots > 1 else float("nan")
+    print(f"{run.path}: {int(r.pop('snapshots'))} snapshots, largest interval {interval:.3g} s"
+          + (" (the peak may fall between snapshots: run with a shorter run.output_interval)"
+             if interval > 0.05 else ""))
+    for key, value in r.items():
+        rel = f"  R/d {value / depth:.4f}" if depth > 0 else ""
+        print(f"  {key:16s} R {value:.5f} m{rel}")
     return 0
 
 
@@ -143,6 +184,21 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("params", help="list every case parameter with default and bounds")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=_cmd_params)
+
+    p = sub.add_parser("runup", help="run-up of a finished run under several front criteria",
+                       description="The largest run-up over the run's snapshots under each "
+                       "criterion of overtop.analysis.runup: rank_k (the k-th furthest particle "
+                       "over the slope), neighbours_n (the furthest with n fluid neighbours "
+                       "within 2 dp), depth_f (the end of a film f dp deep); runup_series is the "
+                       "engine's default criterion, sampled at every series interval.")
+    p.add_argument("result", help="the run's .h5 file (its case needs measure.runup.slope)")
+    p.add_argument("--ranks", default="1,3,5,10", help="k of rank_k (default 1,3,5,10)")
+    p.add_argument("--neighbours", default="1,3,6", help="n of neighbours_n (default 1,3,6)")
+    p.add_argument("--depths", default="0.5,1", help="f of depth_f, in dp (default 0.5,1)")
+    p.add_argument("--bin-width", type=float,
+                   help="the depth criteria's bin width along the slope, in dp (default 2)")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=_cmd_runup)
 
     p = sub.add_parser("validation", help="run the Baldock et al. (2012) validation campaign")
     p.add_argument("study", choices=["baldock2012"])

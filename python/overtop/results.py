@@ -116,7 +116,12 @@ class Run:
 
     @property
     def runup_max(self) -> float:
-        """Maximum run-up R over the run (m above still water), film-tip criterion; NaN if none."""
+        """Maximum of the ``runup`` series (m above still water); NaN if none.
+
+        The default criterion: the wetted line under the furthest fluid particle with at least 3
+        fluid neighbours within 2 dp (docs/case_reference.md, measure.runup; other criteria:
+        :func:`overtop.analysis.runup_sensitivity`).
+        """
         r = self.series.get("runup")
         return float(np.nanmax(r)) if r is not None and np.isfinite(r).any() else float("nan")
 
