@@ -8,6 +8,9 @@ machine and its load average), and plot.png shows error against wall time.
 
     python3 benchmarks/speed_accuracy/run.py --case runup:3 --dp 0.02 0.014 0.01 --coefsound 20 10
     python3 benchmarks/speed_accuracy/run.py --plot-only
+    python3 benchmarks/speed_accuracy/run.py --from-campaign runs/baldock2012 \
+        --note "overtop validation --resolution medium, two cases at a time" \
+        --numerics wall_friction=log-law --boundary mdbc
 
 Runs resume: a point already in the work folder (-o) with the same settings is read back.
 """
@@ -50,14 +53,41 @@ def run_points(cases: list[str], dps: list[float], sounds: list[float], boundary
                        "kind": kind, "row": index, "coefsound": cs, "boundary": boundary,
                        "numerics": json.dumps(extra, sort_keys=True)}
                 row.update({k: rec.get(k, "") for k in FIELDS if k not in row})
-                new = not RESULTS.is_file()
-                with RESULTS.open("a", newline="") as f:
-                    w = csv.DictWriter(f, fieldnames=FIELDS)
-                    if new:
-                        w.writeheader()
-                    w.writerow(row)
+                _append(row)
                 print(f"{spec} dp={dp:g} cs={cs:g}: error {rec.get('error_pct', float('nan')):+.1f}"
                       f" % in {rec.get('wall_time_s', float('nan')):.0f} s", flush=True)
+
+
+def _append(row: dict[str, object]) -> None:
+    new = not RESULTS.is_file()
+    with RESULTS.open("a", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=FIELDS)
+        if new:
+            w.writeheader()
+        w.writerow(row)
+
+
+def add_campaign(folder: Path, note: str, boundary: str, extra: dict[str, object]) -> None:
+    """Appends the records of a finished `overtop validation baldock2012` campaign (its
+    per-case JSON files in ``folder``) as points; ``note`` says how it was run."""
+    from overtop.validation.baldock2012 import load_rows
+
+    commit, machine = provenance.commit(), provenance.machine()
+    records = [json.loads(p.read_text()) for p in sorted(folder.glob("*.json"))]
+    if not records:
+        raise SystemExit(f"--from-campaign: no case records (*.json) in {folder}")
+    for rec in records:
+        rows = load_rows(rec["kind"])
+        (index,) = [i for i, r in enumerate(rows)
+                    if r.d == rec["d"] and r.H == rec["H"] and r.Z == rec.get("Z")]
+        row: dict[str, object] = {
+            "commit": commit, "machine": machine, "load_before": "campaign",
+            "kind": rec["kind"], "row": index, "coefsound": 20.0, "boundary": boundary,
+            "numerics": json.dumps(extra, sort_keys=True)}
+        row.update({k: rec.get(k, "") for k in FIELDS if k not in row})
+        row["status"] = f"campaign record ({note}; engine {rec['engine']}): {rec['status']}"
+        _append(row)
+        print(f"{rec['case']}: error {rec['error_pct']:+.1f} % in {rec['wall_time_s']:.0f} s")
 
 
 def plot() -> Path:
@@ -74,7 +104,8 @@ def plot() -> Path:
         extra = json.loads(r.get("numerics") or "{}")
         if "wall function v1" in r["status"]:  # superseded version, kept apart
             extra["version"] = "v1"
-        key = (r["kind"], r["row"], r["coefsound"], r["boundary"], json.dumps(extra))
+        key = (r["kind"], r["row"], r["coefsound"], r["boundary"],
+               json.dumps(extra, sort_keys=True))
         groups.setdefault(key, []).append(r)
     for (kind, row, cs, boundary, extra), pts in sorted(groups.items()):
         more = ", ".join(f"{k} {v}" for k, v in json.loads(extra).items())
@@ -84,7 +115,7 @@ def plot() -> Path:
                 label=f"{kind} row {row}, coefsound {cs}, {boundary}"
                 + (f", {more}" if more else ""))
         for r in pts:
-            ax.annotate(f"dp {float(r['dp']) * 1000:g} mm",
+            ax.annotate(f"dp {float(r['dp']) * 1000:.3g} mm",
                         (float(r["wall_time_s"]), float(r["error_pct"])), fontsize=7,
                         xytext=(3, 3), textcoords="offset points")
     ax.axhline(0.0, color="k", lw=0.5)
@@ -109,10 +140,16 @@ def main() -> None:
                     help="another [numerics] setting, e.g. wall_friction=log-law (repeatable)")
     ap.add_argument("-o", "--work", type=Path, default=Path("runs/speed_accuracy"))
     ap.add_argument("--plot-only", action="store_true")
+    ap.add_argument("--from-campaign", type=Path, metavar="DIR",
+                    help="append the records of a finished validation campaign in DIR instead "
+                         "of running points (with --note, --boundary, --numerics as it ran)")
+    ap.add_argument("--note", default="", help="how the campaign was run (--from-campaign)")
     a = ap.parse_args()
-    if not a.plot_only:
-        from overtop.cli import _numerics_overrides
+    from overtop.cli import _numerics_overrides
 
+    if a.from_campaign is not None:
+        add_campaign(a.from_campaign, a.note, a.boundary, _numerics_overrides(a.numerics))
+    elif not a.plot_only:
         run_points(a.case, a.dp, a.coefsound, a.boundary, _numerics_overrides(a.numerics), a.work)
     print(plot())
 

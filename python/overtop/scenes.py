@@ -20,9 +20,11 @@ from .waves.solitary import SolitaryWave, solitary_wave
 G = 9.81  # m/s2
 
 #: Resolution presets: dp = min(d / per_depth, H / per_height), rounded down to a whole number
-#: of rows over the depth. Their error and time are not characterised yet: the measured points
-#: (fixed spacings of 20, 14 and 10 mm) are in benchmarks/speed_accuracy and docs/validation.md;
-#: "medium" is 13 mm on the d = 0.26 m rows with H >= 0.052 m, close to the 14 mm campaign.
+#: of rows over the depth. Measured (docs/validation.md §4.8, benchmarks/speed_accuracy):
+#: "medium" (7.2-13 mm on the Baldock et al. 2012 rows) overtops with mean |error| 18.2 %, bias
+#: -17.7 %, in a median 255 s per case on 1 thread; a fixed 14 mm gave 10.8 % in 182 s. Neither
+#: is converged: the error moves by 10-20 points per row between neighbouring spacings. "coarse"
+#: and "fine" are not characterised.
 RESOLUTIONS: dict[str, tuple[float, float]] = {
     "coarse": (12.0, 3.0),
     "medium": (20.0, 4.0),
