@@ -353,6 +353,9 @@ def summarise(records: Sequence[dict[str, Any]], kind: str) -> dict[str, float]:
     }
 
 
+_COLOURS = ("tab:blue", "tab:red", "tab:green", "tab:purple", "tab:orange", "tab:brown")
+
+
 def write_outputs(records: Sequence[dict[str, Any]], out_dir: str | os.PathLike[str]) -> list[Path]:
     """Table (CSV), summary (Markdown) and plots (PNG) of a campaign."""
     import matplotlib
@@ -420,18 +423,25 @@ def write_outputs(records: Sequence[dict[str, Any]], out_dir: str | os.PathLike[
             x = np.array([r["H"] for r in rs])
             ax.set_xlabel("H at the toe (m)")
             ax.set_ylabel("V (L/m)")
-        ax.plot(x, [r["lab"] for r in rs], "ko", label="laboratory (Baldock et al. 2012)")
-        ax.plot(x, [r["earlier_sph"] for r in rs], "s", mfc="none", color="tab:gray",
-                label="earlier SPH study")
-        sph = np.array([r["sph"] for r in rs])
-        lo = np.array([min(r.get("member_sph", [r["sph"]])) for r in rs])
-        hi = np.array([max(r.get("member_sph", [r["sph"]])) for r in rs])
         members = max(r.get("members", 1) for r in rs)
-        label = "overtop" + (f" (median, range of {members} members)" if members > 1 else "")
-        ax.errorbar(x, sph, yerr=[sph - lo, hi - sph], fmt="^", color="tab:blue", capsize=3,
-                    label=label)
+        ours = "overtop" + (f" (median, range of {members} members)" if members > 1 else "")
+        # one colour per depth (and freeboard): V against H per freeboard, R/d per depth
+        groups = sorted({(r["d"], r.get("Z")) for r in rs}, key=lambda g: (g[0], g[1] or 0.0))
+        for colour, (d, z) in zip(_COLOURS, groups, strict=False):
+            sel = np.array([r["d"] == d and r.get("Z") == z for r in rs])
+            g = [r for r, keep in zip(rs, sel, strict=True) if keep]
+            tag = f"d = {d:g} m" + (f", Z = {z:g} m" if z is not None else "")
+            ax.plot(x[sel], [r["lab"] for r in g], "o", color=colour,
+                    label=f"laboratory (Baldock et al. 2012), {tag}")
+            ax.plot(x[sel], [r["earlier_sph"] for r in g], "s", mfc="none", color=colour,
+                    alpha=0.7, label=f"earlier SPH study, {tag}")
+            sph = np.array([r["sph"] for r in g])
+            lo = np.array([min(r.get("member_sph", [r["sph"]])) for r in g])
+            hi = np.array([max(r.get("member_sph", [r["sph"]])) for r in g])
+            ax.errorbar(x[sel], sph, yerr=[sph - lo, hi - sph], fmt="^", color=colour,
+                        mfc="white", capsize=3, label=f"{ours}, {tag}")
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
+        ax.legend(fontsize=7)
         ax.set_title(f"Baldock et al. (2012) {kind}, 1:9.31 beach")
         fig.tight_layout()
         png = out / f"baldock2012_{kind}.png"
