@@ -31,3 +31,10 @@ def machine() -> str:
     sys.modules["engine_bench"] = engine_bench  # (its dataclasses look their module up)
     spec.loader.exec_module(engine_bench)
     return str(engine_bench.cpu())
+
+
+def append(results: Path, text: str) -> None:
+    """Prints a study's block and appends it to its results file."""
+    print(text)
+    with results.open("a") as f:
+        f.write(text)

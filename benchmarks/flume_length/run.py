@@ -170,9 +170,7 @@ def main() -> None:
         results.write_text("# Directly initialised wave vs a paddle in the laboratory flume\n\n"
                            "Appended by `python3 benchmarks/flume_length/run.py` (see its "
                            "docstring).\n")
-    with results.open("a") as f:
-        f.write(text)
-    print(text)
+    provenance.append(results, text)
 
 
 if __name__ == "__main__":

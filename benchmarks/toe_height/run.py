@@ -86,10 +86,7 @@ def main() -> None:
         "| largest elevation (m) | " + " | ".join(f"{e:.4f}" for e in crest) + " |",
         "| against H | " + " | ".join(f"{100 * (e / a.height - 1):+.1f} %" for e in crest) + " |",
     ]
-    text = "\n".join(lines) + "\n"
-    print(text)
-    with open(HERE / "results.md", "a") as f:
-        f.write(text)
+    provenance.append(HERE / "results.md", "\n".join(lines) + "\n")
 
 
 if __name__ == "__main__":
