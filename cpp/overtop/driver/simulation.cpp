@@ -370,10 +370,10 @@ std::string Simulation::physics_description() const {
   return d;
 }
 
-void Simulation::sort_and_bin() {
+void Simulation::sort_and_bin(bool always) {
   // While the interaction's neighbour list still covers the next step, the binning (and so the
   // particle order) is kept: the sort and the list are redone every few steps (a Verlet list).
-  if (interaction_ && !interaction_->wants_binning(P_, *cells_)) return;
+  if (!always && interaction_ && !interaction_->wants_binning(P_, *cells_)) return;
   // Memory is part of the budget: no more than a quarter of spare room in the particle arrays.
   if (P_.capacity() > P_.size() + P_.size() / 4) P_.shrink_to_fit(), permute_scratch_ = {};
   // Counting sort by cell, cells numbered along the domain's shorter side (a neighbour-list
@@ -555,7 +555,14 @@ void Simulation::retire_and_check() {
     }
   }
   if (!bad_ids.empty()) throw SimulationError(cause, t_, step_, bad_ids, bad_at);
-  if (any_retired) P_.compact(keep);
+  if (any_retired) {
+    P_.compact(keep);
+    // The cells describe the particles as they were: bin the ones left, so that the measures
+    // and the snapshot of this step search the right ranges. (The next step bins again, as
+    // its list no longer fits the particle count; a counting sort of sorted particles keeps
+    // their order, so the run is the same as without this binning.)
+    sort_and_bin(true);
+  }
 }
 
 void Simulation::define_series() {

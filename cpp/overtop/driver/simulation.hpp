@@ -129,7 +129,7 @@ class Simulation {
   /// /retired: every retired particle so far, with why (reason).
   void write_retired(Hdf5Writer& out);
   void build_scene();
-  void sort_and_bin();
+  void sort_and_bin(bool always = false);
   InteractionStats evaluate();
   void equation_of_state();
   void move_walls(Particles& P, double t) const;
