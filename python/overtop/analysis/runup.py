@@ -32,8 +32,12 @@ Criteria (the names are the keys of the result):
 
 Every criterion is evaluated on each snapshot, and its largest value over the run is the run's
 R. Snapshots are usually far apart (``run.output_interval``), so for this analysis run with
-a short output interval (0.025 s resolves a solitary wave's run-up peak on a 1:10 beach to
-about 1 %). The engine's own series are sampled at ``run.series_interval``.
+a short output interval, e.g. 0.025 s. A front that decelerates smoothly under gravity is then
+caught within g sin^2(beta) dt^2 / 8, about 1e-5 m on a 1:10 beach. A criterion that flickers
+can still be missed: a clump at the tip that meets the neighbour count for a few steps. On the
+Baldock et al. (2012) row d = 0.21 m, H = 0.098 m at 14 mm, ``neighbours_3`` over the
+snapshots reads R/d 1.085, and the engine's ``runup`` series, sampled at every
+``run.series_interval``, reads 1.239 (docs/validation.md §4.8).
 """
 
 from __future__ import annotations
