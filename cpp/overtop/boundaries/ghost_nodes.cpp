@@ -67,13 +67,7 @@ void GhostNodes::apply_with(const GhostNodes& g, Particles& P, const CellList& c
       A.noalias() += V * row * col.transpose();
       rhs += m * row;
     };
-    if (nodes) {
-      for (const std::uint32_t* j = nodes->begin(b); j != nodes->end(b); ++j) add(*j);
-    } else {
-      cells.for_each_range(xg, yg, reach, [&](std::size_t first, std::size_t last) {
-        for (std::size_t j = first; j < last; ++j) add(j);
-      });
-    }
+    for_each_candidate(nodes, cells, b, xg, yg, reach, add);
     float rho_b = rho0;
     if (std::fabs(A.determinant()) >= kDeterminantLimit) {
       const Eigen::Vector3d s = A.partialPivLu().solve(rhs);  // rho_g, d rho/dx, d rho/dy

@@ -6,10 +6,10 @@
 #include <vector>
 
 #include "case/case.hpp"
+#include "neighbours/cell_list.hpp"
 
 namespace overtop {
 
-class CellList;
 struct Particles;
 
 namespace boundaries {
@@ -56,6 +56,21 @@ class NodeList {
   double skin_ = 0.0;        // the cells' side less the support, m
   bool built_ = false;
 };
+
+/// Calls f(j) for the candidates near the node of wall particle b (at xg, yg): those `nodes`
+/// lists when given (and covering: NodeList::update), else every particle of the `reach` cells
+/// around the node. Both visit the fluid within the support in the same order.
+template <class F>
+void for_each_candidate(const NodeList* nodes, const CellList& cells, std::size_t b, double xg,
+                        double yg, int reach, F&& f) {
+  if (nodes) {
+    for (const std::uint32_t* j = nodes->begin(b); j != nodes->end(b); ++j) f(std::size_t{*j});
+    return;
+  }
+  cells.for_each_range(xg, yg, reach, [&f](std::size_t first, std::size_t last) {
+    for (std::size_t j = first; j < last; ++j) f(j);
+  });
+}
 
 }  // namespace boundaries
 }  // namespace overtop

@@ -93,13 +93,7 @@ void WallShear::apply_with(WallShear& s, Particles& P, const CellList& cells, in
         weight.push_back(static_cast<float>(w));
         sw += w, su += w * P.u[j], sv += w * P.v[j];
       };
-      if (nodes) {
-        for (const std::uint32_t* j = nodes->begin(b); j != nodes->end(b); ++j) add(*j);
-      } else {
-        cells.for_each_range(xg, yg, reach, [&](std::size_t first, std::size_t last) {
-          for (std::size_t j = first; j < last; ++j) add(j);
-        });
-      }
+      for_each_candidate(nodes, cells, b, xg, yg, reach, add);
       // Only a wetted wall: fluid within a spacing of the node (y = dp/2 in front of the wall),
       // so that a film one particle thick drags on the bed under it, and the tip of a film on
       // about the length it covers.
