@@ -52,18 +52,13 @@ def _cmd_params(args: argparse.Namespace) -> int:
     return 0
 
 
-def _int_list(text: str, key: str) -> list[int]:
+def _number_list(text: str, key: str, kind: type[int] | type[float]) -> list[Any]:
+    """A comma-separated option's values as ``kind``; the error names the option."""
     try:
-        return [int(v) for v in text.split(",") if v.strip()]
+        return [kind(v) for v in text.split(",") if v.strip()]
     except ValueError as e:
-        raise ValueError(f"{key}: comma-separated integers expected, got {text!r}") from e
-
-
-def _float_list(text: str, key: str) -> list[float]:
-    try:
-        return [float(v) for v in text.split(",") if v.strip()]
-    except ValueError as e:
-        raise ValueError(f"{key}: comma-separated numbers expected, got {text!r}") from e
+        what = "integers" if kind is int else "numbers"
+        raise ValueError(f"{key}: comma-separated {what} expected, got {text!r}") from e
 
 
 def _cmd_runup(args: argparse.Namespace) -> int:
@@ -74,9 +69,9 @@ def _cmd_runup(args: argparse.Namespace) -> int:
 
     run = Run(args.result)
     r = runup_sensitivity(
-        run, ranks=_int_list(args.ranks, "--ranks"),
-        neighbours=_int_list(args.neighbours, "--neighbours"),
-        depths=_float_list(args.depths, "--depths"),
+        run, ranks=_number_list(args.ranks, "--ranks", int),
+        neighbours=_number_list(args.neighbours, "--neighbours", int),
+        depths=_number_list(args.depths, "--depths", float),
         bin_width=None if args.bin_width is None else args.bin_width * float(run.attrs["dp"]))
     depth = float(run.attrs.get("wave_depth", 0.0))
     if args.json:
