@@ -54,7 +54,9 @@ TEST_CASE("wall function: the force on a sheet flow is tau times the wetted leng
     for (const double dp : {0.01, 0.005}) {
       CAPTURE(dp);
       CAPTURE(rows);
-      const double U = 1.5, length = 0.4;  // a sheet sliding at U over a flat bed
+      // a sheet sliding at U over a flat bed, long enough that the wall function takes its
+      // particles in several chunks (WallShear::kChunk) at the finer spacing
+      const double U = 1.5, length = 1.2;
       const int columns = static_cast<int>(std::lround(length / dp));
       Particles P;
       std::int32_t id = 0;
@@ -77,11 +79,11 @@ TEST_CASE("wall function: the force on a sheet flow is tau times the wetted leng
       const double h = 1.2 * std::sqrt(2.0) * dp;
       boundaries::WallShear shear(KernelType::WendlandC2, h, dp, kRho0, kNu, 0.0, first_wall, gx,
                                   gy);
-      CellList cells(-0.1, 0.6, -0.1, 0.2, 2.0 * h);
+      CellList cells(-0.1, length + 0.2, -0.1, 0.2, 2.0 * h);
       const auto order = cells.bin(P.x, P.y);
       P.permute(std::vector<std::size_t>(order.begin(), order.end()));
       // The same accelerations, to the bit, on 1, 2 and 3 threads (the wall is shared out in
-      // blocks whose additions are made in the serial order).
+      // chunks whose additions are made in the serial order).
       std::vector<float> ax1, ay1;
       const int default_threads = omp_get_max_threads();
       for (const int threads : {1, 2, 3}) {

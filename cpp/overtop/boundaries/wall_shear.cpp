@@ -63,62 +63,79 @@ void WallShear::apply_with(WallShear& s, Particles& P, const CellList& cells, in
   const kernels::Kernel<Shape> kernel(s.h_);
   const double support2 = static_cast<double>(kernel.support2);
   const double mass = s.rho0_ * s.dp_ * s.dp_;  // kg/m
-  const auto n = static_cast<std::ptrdiff_t>(P.size());
-  // The wall particles are shared out in contiguous blocks, one per thread (schedule static);
-  // each thread lists the accelerations it would add, and the lists are added in thread order
-  // afterwards: the same additions in the same order as a serial loop over the wall, so the
-  // result does not depend on the number of threads.
+  const std::size_t n = P.size();
+  // The particles are taken in chunks of kChunk indices, handed out to the threads as they come
+  // free (the wetted wall is in some parts of the index range only). Each thread lists the
+  // accelerations its chunks would add, and where each chunk's part of its list lies; the lists
+  // are then added chunk by chunk, in index order: the same additions in the same order as a
+  // serial loop over the wall, so the result does not depend on the number of threads.
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
   const auto threads = static_cast<std::size_t>(omp_get_max_threads());
   if (s.scratch_.size() < threads) s.scratch_.resize(threads);
   for (Scratch& sc : s.scratch_) sc.pushes.clear();
+  s.chunk_pushes_.resize(chunks);
 #pragma omp parallel
   {
-    Scratch& sc = s.scratch_[static_cast<std::size_t>(omp_get_thread_num())];
+    const auto me = static_cast<std::uint32_t>(omp_get_thread_num());
+    Scratch& sc = s.scratch_[me];
     std::vector<Push>& out = sc.pushes;
     std::vector<std::uint32_t>& near = sc.near;
     std::vector<float>& weight = sc.weight;
-#pragma omp for schedule(static)
-    for (std::ptrdiff_t sb = 0; sb < n; ++sb) {
-      const auto b = static_cast<std::size_t>(sb);
-      if (P.is_fluid(b)) continue;
-      const auto k = static_cast<std::size_t>(P.id[b] - s.first_id_);
-      const double ox = s.offset_x_[k], oy = s.offset_y_[k];
-      if (ox == 0.0 && oy == 0.0) continue;  // not in the first layer
-      const double dist = std::hypot(ox, oy), nx = ox / dist, ny = oy / dist;
-      const double xg = P.x[b] + ox, yg = P.y[b] + oy;
-      near.clear(), weight.clear();
-      double sw = 0.0, su = 0.0, sv = 0.0, nearest2 = support2;
-      auto add = [&](std::size_t j) {
-        if (!P.is_fluid(j)) return;
-        const double dx = P.x[j] - xg, dy = P.y[j] - yg, r2 = dx * dx + dy * dy;
-        if (r2 >= support2) return;
-        nearest2 = std::min(nearest2, r2);
-        const double w = kernel.W(static_cast<float>(std::sqrt(r2))) * mass / P.rho[j];
-        near.push_back(static_cast<std::uint32_t>(j));
-        weight.push_back(static_cast<float>(w));
-        sw += w, su += w * P.u[j], sv += w * P.v[j];
-      };
-      for_each_candidate(nodes, cells, b, xg, yg, reach, add);
-      // Only a wetted wall: fluid within a spacing of the node (y = dp/2 in front of the wall),
-      // so that a film one particle thick drags on the bed under it, and the tip of a film on
-      // about the length it covers.
-      if (!(sw > 0.0) || nearest2 > s.dp_ * s.dp_) continue;
-      const double du = su / sw - P.u[b], dv = sv / sw - P.v[b];  // relative to the wall
-      const double un = du * nx + dv * ny, tx = du - un * nx, ty = dv - un * ny;
-      const double ut = std::hypot(tx, ty);
-      if (!(ut > 0.0)) continue;
-      const double us = s.friction_velocity(ut, 0.5 * dist);
-      // Force per unit width tau ds against the slip (ds = dp along the wall), shared by weight.
-      const double force = s.rho0_ * us * us * s.dp_;
-      const double fx = -force * tx / ut, fy = -force * ty / ut;
-      for (std::size_t t = 0; t < near.size(); ++t) {
-        const double share = weight[t] / sw / mass;  // 1/kg per metre of width
-        out.push_back({near[t], static_cast<float>(fx * share), static_cast<float>(fy * share)});
+#pragma omp for schedule(dynamic, 1)
+    for (std::size_t c = 0; c < chunks; ++c) {
+      const auto begin = static_cast<std::uint32_t>(out.size());
+      for (std::size_t b = c * kChunk; b < std::min(n, (c + 1) * kChunk); ++b) {
+        if (P.is_fluid(b)) continue;
+        const auto k = static_cast<std::size_t>(P.id[b] - s.first_id_);
+        const double ox = s.offset_x_[k], oy = s.offset_y_[k];
+        if (ox == 0.0 && oy == 0.0) continue;  // not in the first layer
+        const double dist = std::hypot(ox, oy), nx = ox / dist, ny = oy / dist;
+        const double xg = P.x[b] + ox, yg = P.y[b] + oy;
+        near.clear(), weight.clear();
+        double sw = 0.0, su = 0.0, sv = 0.0, nearest2 = support2;
+        auto add = [&](std::size_t j) {
+          if (!P.is_fluid(j)) return;
+          const double dx = P.x[j] - xg, dy = P.y[j] - yg, r2 = dx * dx + dy * dy;
+          if (r2 >= support2) return;
+          nearest2 = std::min(nearest2, r2);
+          const double w = kernel.W(static_cast<float>(std::sqrt(r2))) * mass / P.rho[j];
+          near.push_back(static_cast<std::uint32_t>(j));
+          weight.push_back(static_cast<float>(w));
+          sw += w, su += w * P.u[j], sv += w * P.v[j];
+        };
+        for_each_candidate(nodes, cells, b, xg, yg, reach, add);
+        // Only a wetted wall: fluid within a spacing of the node (y = dp/2 in front of the wall),
+        // so that a film one particle thick drags on the bed under it, and the tip of a film on
+        // about the length it covers.
+        if (!(sw > 0.0) || nearest2 > s.dp_ * s.dp_) continue;
+        const double du = su / sw - P.u[b], dv = sv / sw - P.v[b];  // relative to the wall
+        const double un = du * nx + dv * ny, tx = du - un * nx, ty = dv - un * ny;
+        const double ut = std::hypot(tx, ty);
+        if (!(ut > 0.0)) continue;
+        const double us = s.friction_velocity(ut, 0.5 * dist);
+        // Force per unit width tau ds against the slip (ds = dp along the wall), shared by weight.
+        const double force = s.rho0_ * us * us * s.dp_;
+        const double fx = -force * tx / ut, fy = -force * ty / ut;
+        for (std::size_t t = 0; t < near.size(); ++t) {
+          const double share = weight[t] / sw / mass;  // 1/kg per metre of width
+          out.push_back({near[t], static_cast<float>(fx * share), static_cast<float>(fy * share)});
+        }
       }
+      s.chunk_pushes_[c] = {me, begin, static_cast<std::uint32_t>(out.size())};
+    }
+    // (the loop's barrier: every list is complete) The lists are added on all threads, each
+    // thread to its own range of particles, reading the chunks in index order: every particle
+    // gets its pushes in the serial loop's order.
+    const auto team = static_cast<std::size_t>(omp_get_num_threads());
+    const auto lo = static_cast<std::uint32_t>(n * me / team);
+    const auto hi = static_cast<std::uint32_t>(n * (me + 1) / team);
+    for (std::size_t c = 0; c < chunks; ++c) {
+      const ChunkPushes& r = s.chunk_pushes_[c];
+      const Push* q = s.scratch_[r.thread].pushes.data();
+      for (std::uint32_t t = r.begin; t < r.end; ++t)
+        if (q[t].j >= lo && q[t].j < hi) P.ax[q[t].j] += q[t].ax, P.ay[q[t].j] += q[t].ay;
     }
   }
-  for (const Scratch& sc : s.scratch_)
-    for (const Push& q : sc.pushes) P.ax[q.j] += q.ax, P.ay[q.j] += q.ay;
 }
 
 }  // namespace overtop::boundaries

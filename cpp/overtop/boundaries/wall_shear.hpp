@@ -1,6 +1,7 @@
 // Bed shear stress from a wall function: the friction of a boundary layer thinner than a particle.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -71,6 +72,13 @@ class WallShear {
     std::vector<float> weight;  // W V of each, rounded to float
   };
   std::vector<Scratch> scratch_;
+  /// Per chunk of kChunk particle indices, in this evaluation: the thread that took it and its
+  /// part [begin, end) of that thread's pushes.
+  static constexpr std::size_t kChunk = 1024;
+  struct ChunkPushes {
+    std::uint32_t thread, begin, end;
+  };
+  std::vector<ChunkPushes> chunk_pushes_;
 };
 
 }  // namespace boundaries
