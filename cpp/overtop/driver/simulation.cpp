@@ -503,12 +503,31 @@ void Simulation::step() {
 
 void Simulation::retire_and_check() {
   const Case& c = case_;
+  const float lo = kRhoLow * static_cast<float>(c.rho0), hi = kRhoHigh * static_cast<float>(c.rho0);
+  // Most steps retire nothing and find nothing wrong. A pass on all threads looks for a fluid
+  // particle that the loop below would act on (or might: the sink's test without the isolated
+  // particles' exception); only then does the loop run, serially, so that the retired lists and
+  // the sink's volume keep the particles' order.
+  const std::size_t n = P_.size();
+  const bool sink = c.overtopping.enabled;
+  const double sink_x = c.overtopping.x - 0.5 * c.dp, sink_y = c.overtopping.sink_below;
+  int flagged = 0;
+#pragma omp parallel for schedule(static) reduction(max : flagged)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = P_.x[i], y = P_.y[i];
+    const float rho = P_.rho[i];
+    const bool sound = x >= c.x_min && x <= c.x_max && y >= c.y_min && y <= c.y_max && rho >= lo &&
+                       rho <= hi && std::isfinite(P_.u[i]) && std::isfinite(P_.v[i]) &&
+                       !(sink && y < sink_y && x >= sink_x);
+    flagged = std::max(flagged, static_cast<int>(P_.kind[i] == kFluid && !sound));
+  }
+  if (flagged == 0) return;
+
   std::vector<std::int32_t> bad_ids;
   std::vector<std::pair<double, double>> bad_at;
   std::string cause;
   std::vector<char> keep(P_.size(), 1);
   bool any_retired = false;
-  const float lo = kRhoLow * static_cast<float>(c.rho0), hi = kRhoHigh * static_cast<float>(c.rho0);
   for (std::size_t i = 0; i < P_.size(); ++i) {
     if (P_.kind[i] != kFluid) continue;
     const bool finite = std::isfinite(P_.x[i]) && std::isfinite(P_.y[i]) &&

@@ -123,7 +123,9 @@ RunupResult runup(const Particles& P, const CellList& cells, const RunupSpec& sl
 
 double crossing_volume(const Particles& P, double x_c, double particle_volume) {
   long long net = 0;
-  for (std::size_t i = 0; i < P.size(); ++i) {
+  const std::size_t n = P.size();
+#pragma omp parallel for schedule(static) reduction(+ : net)
+  for (std::size_t i = 0; i < n; ++i) {
     if (!P.is_fluid(i)) continue;
     if (P.x0[i] < x_c && P.x[i] >= x_c) ++net;
     if (P.x0[i] >= x_c && P.x[i] < x_c) --net;
