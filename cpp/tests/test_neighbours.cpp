@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "overtop/neighbours/cell_list.hpp"
+#include "overtop/neighbours/neighbour_list.hpp"
 
 using namespace overtop;
 
@@ -150,4 +151,51 @@ TEST_CASE("cell list: construction errors and clamping") {
   CHECK(cl.cell_y(-5.0) == 0);
   CHECK(cl.cell_y(5.0) == cl.ny() - 1);
   CHECK(cl.cell_x(0.25) == 2);
+}
+
+TEST_CASE("neighbour list: every pair within the radius once, segments scheduled largest first") {
+  // Three segments' worth of points (NeighbourList has 2048 particles a segment), uneven in
+  // density so that the segments differ in size.
+  const Box box{0.0, 2.0, 0.0, 1.0};
+  const double cell = 0.03;
+  Points p = random_points(7u, 7000, box, cell);
+  for (std::size_t i = 0; i < p.x.size(); i += 3) p.x[i] *= 0.5;  // denser on the left
+  CellList cl(box.x_min, box.x_max, box.y_min, box.y_max, cell);
+  const std::vector<std::uint32_t> order = cl.bin(p.x, p.y);
+  Points s;
+  for (const std::uint32_t o : order) s.add(p.x[o], p.y[o]);
+  const std::vector<std::int8_t> kind(s.x.size(), 0);
+  const double radius = cell;
+  NeighbourList list;
+  list.build(cl, s.x, s.y, kind, radius, NeighbourList::Pairs::All);
+  const auto& segments = list.segments();
+  REQUIRE(segments.size() == 3);
+
+  const auto expected = brute_force_neighbours(s.x, s.y, radius);
+  std::size_t mismatches = 0, listed = 0;
+  for (const NeighbourList::Segment& g : segments)
+    for (std::size_t i = g.first; i < g.last; ++i) {
+      std::vector<std::size_t> found;
+      for (std::uint32_t t = g.start[i - g.first]; t < g.start[i - g.first + 1]; ++t)
+        found.push_back(g.index[t] & NeighbourList::kIndex);
+      listed += found.size();
+      std::vector<std::size_t> forward;  // the list keeps each pair at its lower index
+      for (const std::size_t j : expected[i])
+        if (j > i) forward.push_back(j);
+      if (found != forward) ++mismatches;
+    }
+  CHECK(mismatches == 0);
+  CHECK(listed == list.pairs());
+
+  // The schedule is a permutation of the segments by non-increasing number of entries.
+  const auto& schedule = list.schedule();
+  REQUIRE(schedule.size() == segments.size());
+  std::vector<char> seen(segments.size(), 0);
+  for (std::size_t k = 0; k < schedule.size(); ++k) {
+    REQUIRE(schedule[k] < segments.size());
+    CHECK(!seen[schedule[k]]);
+    seen[schedule[k]] = 1;
+    if (k > 0) CHECK(segments[schedule[k - 1]].start.back() >= segments[schedule[k]].start.back());
+  }
+  CHECK(segments[schedule.front()].start.back() > segments[schedule.back()].start.back());
 }

@@ -1,6 +1,7 @@
 #include "neighbours/neighbour_list.hpp"
 
 #include <algorithm>
+#include <numeric>
 #include <stdexcept>
 
 namespace overtop {
@@ -76,6 +77,13 @@ void NeighbourList::build(const CellList& cells, const std::vector<double>& x,
     if (g.index.size() < count + kPad) g.index.resize(count + kPad);
     std::fill_n(g.index.data() + count, kPad, 0u);
   }
+  // Largest first: a thread's last segment is then a short one, and the threads finish the
+  // loop closer together (longest-processing-time order; the entries stand for the work).
+  schedule_.resize(nseg);
+  std::iota(schedule_.begin(), schedule_.end(), 0u);
+  std::stable_sort(schedule_.begin(), schedule_.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return seg_[a].start.back() > seg_[b].start.back();
+  });
 }
 
 std::size_t NeighbourList::pairs() const {
@@ -87,6 +95,7 @@ std::size_t NeighbourList::pairs() const {
 std::size_t NeighbourList::bytes() const {
   std::size_t b = (x_ref_.capacity() + y_ref_.capacity()) * sizeof(double);
   for (const auto& g : seg_) b += (g.start.capacity() + g.index.capacity()) * sizeof(std::uint32_t);
+  b += schedule_.capacity() * sizeof(std::uint32_t);
   return b;
 }
 

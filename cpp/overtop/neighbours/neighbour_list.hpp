@@ -48,6 +48,10 @@ class NeighbourList {
     std::vector<std::uint32_t> index;  // neighbour entries
   };
   const std::vector<Segment>& segments() const { return seg_; }
+  /// The segments' indices by decreasing number of entries: the order in which a loop over
+  /// them hands them out to the threads (its per-segment results are still combined in segment
+  /// order, so the order changes no sum).
+  const std::vector<std::uint32_t>& schedule() const { return schedule_; }
   /// The positions at the build (m).
   const double* x_ref() const { return x_ref_.data(); }
   const double* y_ref() const { return y_ref_.data(); }
@@ -60,6 +64,7 @@ class NeighbourList {
 
  private:
   std::vector<Segment> seg_;
+  std::vector<std::uint32_t> schedule_;
   std::vector<double> x_ref_, y_ref_;
   std::size_t n_ = 0;
   double radius_ = 0.0;

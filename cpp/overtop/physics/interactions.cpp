@@ -144,6 +144,7 @@ Interaction::Result pair_loop(Particles& P, const Interaction::Work& w) {
   constexpr std::int8_t kFluid = static_cast<std::int8_t>(Kind::Fluid);
   constexpr std::uint32_t kIndex = NeighbourList::kIndex, kNotFluid = NeighbourList::kNotFluid;
   const auto& segments = w.list->segments();
+  const auto& schedule = w.list->schedule();
   const std::size_t nseg = segments.size();
   std::vector<Interaction::Sums>& sums = *w.sums;
   sums.resize(nseg);
@@ -157,7 +158,8 @@ Interaction::Result pair_loop(Particles& P, const Interaction::Work& w) {
   {
     Interaction::Sums& J = scratch[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp for schedule(dynamic, 1)
-    for (std::size_t s = 0; s < nseg; ++s) {
+    for (std::size_t order = 0; order < nseg; ++order) {
+      const std::size_t s = schedule[order];  // the largest segments first
       const NeighbourList::Segment& g = segments[s];
       const float support2 = kernel.support2;
       Interaction::Sums& S = sums[s];
@@ -362,6 +364,7 @@ float sps_pass(const Particles& P, const Interaction::SpsWork& w) {
   constexpr std::int8_t kFluid = static_cast<std::int8_t>(Kind::Fluid);
   constexpr std::uint32_t kIndex = NeighbourList::kIndex, kNotFluid = NeighbourList::kNotFluid;
   const auto& segments = w.list->segments();
+  const auto& schedule = w.list->schedule();
   const std::size_t nseg = segments.size();
   std::vector<Interaction::GradientSums>& sums = *w.sums;
   sums.resize(nseg);
@@ -371,7 +374,8 @@ float sps_pass(const Particles& P, const Interaction::SpsWork& w) {
   {
     Interaction::GradientSums& J = scratch[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp for schedule(dynamic, 1)
-    for (std::size_t s = 0; s < nseg; ++s) {
+    for (std::size_t order = 0; order < nseg; ++order) {
+      const std::size_t s = schedule[order];  // the largest segments first
       const NeighbourList::Segment& g = segments[s];
       const float support2 = kernel.support2;
       Interaction::GradientSums& S = sums[s];
