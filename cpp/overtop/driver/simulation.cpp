@@ -504,22 +504,34 @@ void Simulation::step() {
 void Simulation::retire_and_check() {
   const Case& c = case_;
   const float lo = kRhoLow * static_cast<float>(c.rho0), hi = kRhoHigh * static_cast<float>(c.rho0);
+  // The tests of a fluid particle, shared by the two passes below.
+  auto finite = [&](std::size_t i) {
+    return std::isfinite(P_.x[i]) && std::isfinite(P_.y[i]) && std::isfinite(P_.u[i]) &&
+           std::isfinite(P_.v[i]) && std::isfinite(P_.rho[i]);
+  };
+  auto out_of_bounds = [&](std::size_t i) { return P_.rho[i] < lo || P_.rho[i] > hi; };
+  auto left_domain = [&](std::size_t i) {
+    return P_.x[i] < c.x_min || P_.x[i] > c.x_max || P_.y[i] < c.y_min || P_.y[i] > c.y_max;
+  };
+  // The overtopping sink: below the sink level behind the control section, or in the half
+  // spacing in front of it where a film running down a face at the section clings (NaN level:
+  // never). Water there has overtopped: one that had slipped back across the section into that
+  // skin is counted over again.
+  auto below_sink = [&](std::size_t i) {
+    return c.overtopping.enabled && P_.y[i] < c.overtopping.sink_below &&
+           P_.x[i] >= c.overtopping.x - 0.5 * c.dp;
+  };
   // Most steps retire nothing and find nothing wrong. A pass on all threads looks for a fluid
   // particle that the loop below would act on (or might: the sink's test without the isolated
   // particles' exception); only then does the loop run, serially, so that the retired lists and
   // the sink's volume keep the particles' order.
   const std::size_t n = P_.size();
-  const bool sink = c.overtopping.enabled;
-  const double sink_x = c.overtopping.x - 0.5 * c.dp, sink_y = c.overtopping.sink_below;
   int flagged = 0;
 #pragma omp parallel for schedule(static) reduction(max : flagged)
   for (std::size_t i = 0; i < n; ++i) {
-    const double x = P_.x[i], y = P_.y[i];
-    const float rho = P_.rho[i];
-    const bool sound = x >= c.x_min && x <= c.x_max && y >= c.y_min && y <= c.y_max && rho >= lo &&
-                       rho <= hi && std::isfinite(P_.u[i]) && std::isfinite(P_.v[i]) &&
-                       !(sink && y < sink_y && x >= sink_x);
-    flagged = std::max(flagged, static_cast<int>(P_.kind[i] == kFluid && !sound));
+    const bool act =
+        P_.kind[i] == kFluid && (!finite(i) || out_of_bounds(i) || left_domain(i) || below_sink(i));
+    flagged = std::max(flagged, static_cast<int>(act));
   }
   if (flagged == 0) return;
 
@@ -530,39 +542,28 @@ void Simulation::retire_and_check() {
   bool any_retired = false;
   for (std::size_t i = 0; i < P_.size(); ++i) {
     if (P_.kind[i] != kFluid) continue;
-    const bool finite = std::isfinite(P_.x[i]) && std::isfinite(P_.y[i]) &&
-                        std::isfinite(P_.u[i]) && std::isfinite(P_.v[i]) &&
-                        std::isfinite(P_.rho[i]);
-    const bool out_of_bounds = finite && (P_.rho[i] < lo || P_.rho[i] > hi);
+    const bool sound = finite(i), beyond = sound && out_of_bounds(i);
     // An isolated particle out of the density bounds is excluded (and listed): a droplet's
     // density in weakly compressible SPH is no sample of a pressure field, and a lone particle
     // pinned against a wall can be driven out of the bounds while the flow is sound. One in a
     // body of water out of the bounds, or any non-finite state, ends the run.
-    const bool excluded =
-        out_of_bounds &&
-        measures::fluid_neighbours(P_, *cells_, i, 2.0 * c.dp, kRunupNeighbours) < kRunupNeighbours;
-    if (!finite || (out_of_bounds && !excluded)) {
+    const bool excluded = beyond && measures::fluid_neighbours(P_, *cells_, i, 2.0 * c.dp,
+                                                               kRunupNeighbours) < kRunupNeighbours;
+    if (!sound || (beyond && !excluded)) {
       if (cause.empty())
-        cause = !finite ? "non-finite position, velocity or density"
-                        : "fluid density out of bounds [" + fmt(lo) + ", " + fmt(hi) + "] kg/m3";
+        cause = !sound ? "non-finite position, velocity or density"
+                       : "fluid density out of bounds [" + fmt(lo) + ", " + fmt(hi) + "] kg/m3";
       bad_ids.push_back(P_.id[i]);
       bad_at.emplace_back(P_.x[i], P_.y[i]);
       continue;
     }
-    const bool left_domain =
-        P_.x[i] < c.x_min || P_.x[i] > c.x_max || P_.y[i] < c.y_min || P_.y[i] > c.y_max;
-    // The overtopping sink: below the sink level behind the control section, or in the half
-    // spacing in front of it where a film running down a face at the section clings (NaN
-    // level: never). Water there has overtopped: one that had slipped back across the section
-    // into that skin is counted over again.
-    const bool in_sink = !excluded && c.overtopping.enabled && P_.y[i] < c.overtopping.sink_below &&
-                         P_.x[i] >= c.overtopping.x - 0.5 * c.dp;
+    const bool left = left_domain(i), in_sink = !excluded && below_sink(i);
     if (in_sink && P_.x[i] < c.overtopping.x) overtopped_ += res_.particle_volume;
-    if (left_domain || in_sink || excluded) {
+    if (left || in_sink || excluded) {
       keep[i] = 0;
       any_retired = true;
       const Retired why =
-          excluded ? Retired::Isolated : (left_domain ? Retired::LeftDomain : Retired::Sink);
+          excluded ? Retired::Isolated : (left ? Retired::LeftDomain : Retired::Sink);
       n_excluded_ += excluded;
       retired_id_.push_back(P_.id[i]);
       retired_time_.push_back(t_);
