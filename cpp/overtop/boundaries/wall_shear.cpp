@@ -84,7 +84,8 @@ void WallShear::apply_with(WallShear& s, Particles& P, const CellList& cells, in
 #pragma omp for schedule(dynamic, 1)
     for (std::size_t c = 0; c < chunks; ++c) {
       const auto begin = static_cast<std::uint32_t>(out.size());
-      for (std::size_t b = c * kChunk; b < std::min(n, (c + 1) * kChunk); ++b) {
+      const std::size_t last = std::min(n, (c + 1) * kChunk);
+      for (std::size_t b = c * kChunk; b < last; ++b) {
         if (P.is_fluid(b)) continue;
         const auto k = static_cast<std::size_t>(P.id[b] - s.first_id_);
         const double ox = s.offset_x_[k], oy = s.offset_y_[k];
