@@ -10,7 +10,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(OVERTOP_BUILD_TESTS "Build the C++ unit tests (ctest)" OFF)
-option(OVERTOP_NATIVE "Optimise for this CPU (-march=native) instead of the portable x86-64-v2" OFF)
+# The x86-64 instruction set the engine is compiled for (docs/performance.md, session 16):
+# x86-64-v3 (AVX2 and FMA: about 15 % faster on the wave flume), x86-64-v2 (SSE4.2, any x86-64 CPU
+# of the last 15 years), native (this CPU), or auto: x86-64-v3 if the building machine runs it,
+# else x86-64-v2. Results differ between levels at the rounding level, so the level is part of the
+# engine's hash (common/build_id.hpp). Ignored on other processors.
+set(OVERTOP_ARCH "auto" CACHE STRING "x86-64 instruction set: auto, x86-64-v2, x86-64-v3 or native")
+set_property(CACHE OVERTOP_ARCH PROPERTY STRINGS auto x86-64-v2 x86-64-v3 native)
 option(OVERTOP_SANITIZE "Build with AddressSanitizer and UBSan (debug builds)" OFF)
 
 # System libraries (Debian: libeigen3-dev, libhdf5-dev, libtomlplusplus-dev).

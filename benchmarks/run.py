@@ -254,9 +254,12 @@ def build_info(exe: str) -> dict[str, str]:
     if dirty:
         info["commit"] += " + uncommitted changes under cpp/"
     compiler = get("CMAKE_CXX_COMPILER") or "c++"
-    native = get("OVERTOP_NATIVE").upper() in ("ON", "TRUE", "1")
-    flags = f"{get('CMAKE_CXX_FLAGS')} {get('CMAKE_CXX_FLAGS_RELEASE')} " + (
-        "-march=native" if native else "-march=x86-64-v2") + " -fopenmp"
+    # the engine's -march flag as CMake resolved OVERTOP_ARCH (before session 16: always
+    # x86-64-v2 unless OVERTOP_NATIVE was on)
+    arch = get("OVERTOP_ARCH_RESOLVED") or (
+        "-march=native" if get("OVERTOP_NATIVE").upper() in ("ON", "TRUE", "1")
+        else "-march=x86-64-v2")
+    flags = f"{get('CMAKE_CXX_FLAGS')} {get('CMAKE_CXX_FLAGS_RELEASE')} {arch} -fopenmp"
     ver = subprocess.run([compiler, "--version"], capture_output=True, text=True).stdout
     info["compiler"] = ver.splitlines()[0] if ver else compiler
     info["flags"] = " ".join(flags.split())

@@ -1,7 +1,33 @@
+# The instruction set (OVERTOP_ARCH, top-level CMakeLists.txt) resolved to a -march flag.
+set(OVERTOP_ARCH_FLAG "")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  if(NOT OVERTOP_ARCH MATCHES "^(auto|x86-64-v2|x86-64-v3|native)$")
+    message(FATAL_ERROR "OVERTOP_ARCH = '${OVERTOP_ARCH}': expected auto, x86-64-v2, x86-64-v3 or native")
+  endif()
+  set(overtop_arch ${OVERTOP_ARCH})
+  if(overtop_arch STREQUAL "auto")
+    # x86-64-v3 only where a program built for it runs here (not when cross-compiling).
+    include(CheckCXXSourceRuns)
+    set(CMAKE_REQUIRED_FLAGS -march=x86-64-v3)
+    check_cxx_source_runs("int main() { __builtin_cpu_init(); return __builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") && __builtin_cpu_supports(\"bmi2\") ? 0 : 1; }"
+                          OVERTOP_HOST_RUNS_X86_64_V3)
+    unset(CMAKE_REQUIRED_FLAGS)
+    if(OVERTOP_HOST_RUNS_X86_64_V3)
+      set(overtop_arch x86-64-v3)
+    else()
+      set(overtop_arch x86-64-v2)
+    endif()
+  endif()
+  set(OVERTOP_ARCH_FLAG -march=${overtop_arch})
+  message(STATUS "overtop: engine compiled with ${OVERTOP_ARCH_FLAG} (OVERTOP_ARCH = ${OVERTOP_ARCH})")
+endif()
+set(OVERTOP_ARCH_RESOLVED "${OVERTOP_ARCH_FLAG}" CACHE INTERNAL "the engine's -march flag")
+
 # Engine library: no Python in it.
 file(GLOB_RECURSE OVERTOP_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/overtop/*.cpp)
-# The engine's source hash (common/build_id.hpp): over every source and header, in path order;
-# CMake re-runs (and only the generated file recompiles) when one of them changes.
+# The engine's hash (common/build_id.hpp): over every source and header, in path order, and the
+# instruction set they are compiled for; CMake re-runs (and only the generated file recompiles)
+# when one of them changes.
 file(GLOB_RECURSE OVERTOP_HASHED_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/overtop/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/overtop/*.hpp)
 list(SORT OVERTOP_HASHED_SOURCES)
@@ -11,6 +37,7 @@ foreach(source ${OVERTOP_HASHED_SOURCES})
   file(RELATIVE_PATH source_path ${CMAKE_CURRENT_SOURCE_DIR} ${source})
   string(APPEND OVERTOP_HASHES "${source_path} ${source_hash}\n")
 endforeach()
+string(APPEND OVERTOP_HASHES "instruction set ${OVERTOP_ARCH_FLAG}\n")
 string(SHA256 OVERTOP_ENGINE_HASH "${OVERTOP_HASHES}")
 string(SUBSTRING ${OVERTOP_ENGINE_HASH} 0 16 OVERTOP_ENGINE_HASH)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${OVERTOP_HASHED_SOURCES})
@@ -30,12 +57,8 @@ target_compile_options(overtop_engine PRIVATE -Wall -Wextra -Wpedantic -Wshadow 
 # function and enables no floating-point traps. (Not -ffast-math: no reassociation, NaN and
 # infinity keep their IEEE meaning, which the run's checks for a blown-up state rely on.)
 target_compile_options(overtop_engine PRIVATE -fno-math-errno -fno-trapping-math)
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  if(OVERTOP_NATIVE)
-    target_compile_options(overtop_engine PUBLIC -march=native)
-  else()
-    target_compile_options(overtop_engine PUBLIC -march=x86-64-v2)
-  endif()
+if(OVERTOP_ARCH_FLAG)
+  target_compile_options(overtop_engine PUBLIC ${OVERTOP_ARCH_FLAG})
 endif()
 if(OVERTOP_SANITIZE)
   target_compile_options(overtop_engine PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer)
