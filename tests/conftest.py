@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import signal
 from pathlib import Path
 
 import pytest
@@ -9,6 +10,14 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 DATA = Path(__file__).resolve().parent / "data"
 CASES = ROOT / "cases"
+
+
+def default_sigint() -> None:
+    """preexec_fn of a child process a test stops with SIGINT: Ctrl-C's default action in it.
+    A test runner started in the background by a shell without job control (`pytest &`,
+    `nohup`) ignores SIGINT, and a child inherits that, so without this the signal would not
+    reach it, and Python would not turn it into KeyboardInterrupt."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
 
 
 @pytest.fixture

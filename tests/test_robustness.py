@@ -23,7 +23,7 @@ import h5py
 import numpy as np
 import overtop
 import pytest
-from conftest import still_tank
+from conftest import default_sigint, still_tank
 
 
 def _exe() -> str:
@@ -141,6 +141,7 @@ def _start_python_run(tmp_path: Path) -> tuple[subprocess.Popen[str], Path]:
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
+        preexec_fn=default_sigint,
     )
     deadline = time.monotonic() + 60
     while _snapshot_count(out.with_name("py.h5.partial")) < 2:

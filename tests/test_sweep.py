@@ -22,6 +22,7 @@ import tomllib
 from pathlib import Path
 
 import pytest
+from conftest import default_sigint
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from overtop.sweep import (
@@ -502,7 +503,8 @@ def test_interrupted_campaign_resumes_without_recomputing(tmp_path, client):
     }
     command = [sys.executable, "-m", "overtop.sweep", str(path), "-o", str(out), "-q"]
     command += ["--runner", "overtop.sweep.dryrun:dry_run", "--workers", "2"]
-    proc = subprocess.Popen(command, env=env, cwd=tmp_path, stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(command, env=env, cwd=tmp_path, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=default_sigint)
     try:
         deadline = time.monotonic() + 60.0
         while len(list(out.glob("cases/*/record.json"))) < 2 and time.monotonic() < deadline:
