@@ -22,11 +22,12 @@ G = 9.81  # m/s2
 #: Resolution presets: dp = min(d / per_depth, H / per_height), rounded down to a whole number
 #: of rows over the depth. Measured (docs/validation.md §4.8, benchmarks/speed_accuracy):
 #: "medium" (7.2-13 mm on the Baldock et al. 2012 rows) overtops with mean |error| 18.2 %, bias
-#: -17.7 %, in a median 255 s per case on 1 thread; a fixed 14 mm gave 10.8 % in 182 s. Its
-#: run-up (§4.9) is closer than 14 mm's: mean |error| 10.0 %, bias -4.9 % (14 mm: 15.5-16.6 %),
-#: in a median 368 s and up to 23 minutes for the smallest waves. Neither is converged: the
-#: error moves by 10-20 points per row between neighbouring spacings. "coarse" and "fine" are
-#: not characterised.
+#: -17.7 %, in a median 255 s per case on 1 thread; a fixed 14 mm gave 10.8 % in 182 s in one
+#: draw, and 18.7 % (bias -18.6 %) as the median of three members per row (§4.11, in a median
+#: 128 s). Its run-up (§4.9) is closer than 14 mm's: mean |error| 10.0 %, bias -4.9 % (14 mm:
+#: 10.7-16.6 % in four draws), in a median 368 s and up to 23 minutes for the smallest waves.
+#: Neither is converged: the error moves by 10-20 points per row between neighbouring spacings
+#: and between draws. "coarse" and "fine" are not characterised.
 RESOLUTIONS: dict[str, tuple[float, float]] = {
     "coarse": (12.0, 3.0),
     "medium": (20.0, 4.0),
