@@ -208,18 +208,19 @@ def test_flat_bed_celerity_and_height(tmp_path: Path, name: str, theory: str) ->
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="Fickian shifting lifts the free surface by about 0.1 dp "
-                   "(docs/validation.md §4.12); remove this mark when the shift near the surface "
-                   "is made tangential")
+@pytest.mark.xfail(strict=True, reason="the tangential shift leaves the level behind the wave "
+                   "+0.052 dp (without shifting +0.032 dp, the scaled shift +0.12 dp): "
+                   "docs/validation.md §4.13")
 def test_shifting_leaves_the_still_water_level(tmp_path: Path) -> None:
-    """With particle shifting the exact wave (H/d = 0.1, d/dp = 16) leaves the water behind it
-    at the still-water level, as the exact solution does, within 0.05 dp, and keeps its height
-    within 2 % over 10 d (the same walls without shifting: +0.03 dp and +1.4 %; with it: +0.12 dp
-    and +11 %, session 17)."""
+    """With particle shifting, tangential at the free surface, the exact wave (H/d = 0.1,
+    d/dp = 16) leaves the water behind it at the still-water level, as the exact solution does,
+    within 0.05 dp, and keeps its height within 2 % over 10 d (the same walls without shifting:
+    +0.03 dp and +1.4 %; the scaled shift: +0.12 dp and +11 %, session 17; the tangential one:
+    +0.052 dp and +1.4 %, session 18)."""
     case = load("solitary_flat_eps01.toml")
     case["wave"]["theory"] = "exact"
     case["numerics"].update(boundary="mdbc", wall_friction="log-law")
-    case["numerics"]["shifting"] = {"scheme": "fickian"}
+    case["numerics"]["shifting"] = {"scheme": "fickian", "surface": "tangential"}
     run = overtop.simulate(case, output=tmp_path / "shift.h5", threads=1)
     assert run.complete
     dp = case["resolution"]["dp"]

@@ -407,11 +407,17 @@ TEST_CASE("case: wrong types are errors") {
   expect_error(
       kMinimal + "[numerics]\nboundary = \"monaghan-kos\"\nshifting = { scheme = \"fickian\" }\n",
       "numerics.shifting.scheme", "not \"monaghan-kos\"");
+  expect_error(kMinimal + "[numerics]\nshifting = { scheme = \"fickian\", surface = \"normal\" }\n",
+               "numerics.shifting.surface", "must be one of scaled | tangential");
   const Case shifted = parse_case_text(
       kMinimal + "[numerics]\nshifting = { scheme = \"fickian\", coefficient = 1.0 }\n");
   CHECK(shifted.numerics.shifting == ShiftingType::Fickian);
   CHECK(shifted.numerics.shift_coefficient == 1.0);
   CHECK(shifted.numerics.shift_surface == 1.5);
+  CHECK(shifted.numerics.shift_near_surface == ShiftSurfaceType::Scaled);
+  const Case tangent = parse_case_text(
+      kMinimal + "[numerics]\nshifting = { scheme = \"fickian\", surface = \"tangential\" }\n");
+  CHECK(tangent.numerics.shift_near_surface == ShiftSurfaceType::Tangential);
 }
 
 TEST_CASE("case: missing required keys are errors") {

@@ -1,10 +1,12 @@
 // Particle shifting (numerics.shifting = "fickian"; physics/shifting.hpp and the pair loop's
 // ShiftField): the concentration gradient and the divergence of position of a lattice against
 // their values written out here, the free surface they detect, the shift law of Lind et al.
-// (2012) with DualSPHysics's free-surface scaling, and what a shift does to a disordered block.
+// (2012) with DualSPHysics's free-surface scaling, what a shift does to a disordered block, and
+// the tangential shift near the free surface (its zones, and the surface it leaves in place).
 #include <doctest/doctest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -151,8 +153,9 @@ TEST_CASE("shifting: dr = -A h |u| dt grad C, scaled to zero at the free surface
   f.gcx = {10.0f, 10.0f, 10.0f, 10.0f, 1e5f, 10.0f};
   f.gcy = {-20.0f, -20.0f, -20.0f, -20.0f, 0.0f, -20.0f};
   const double dt = 1e-4, D = 2.0 * kH * 5.0 * dt;  // A h |u| dt, |u| = 5 m/s
-  Shifting s(nm, kH, kDp);
-  s.compute(P, f, dt);
+  Shifting s(nm, kH, kDp, kRho0 * kDp * kDp);
+  const CellList cells(-1.0, 6.0, -1.0, 1.0, 2.0 * kH);  // not used by the scaled law
+  s.compute(P, cells, 1, f, dt);
   const std::vector<double> x0 = P.x, y0 = P.y;
   s.apply(P);
   CHECK(P.x[0] - x0[0] == doctest::Approx(-D * 10.0));
@@ -173,7 +176,7 @@ TEST_CASE("shifting: a disordered block becomes more even") {
   // concentration gradient inside after each of a few shifts.
   Block B(0.2);
   Interaction I(numerics(true), kH, constants());
-  Shifting s(numerics(true), kH, kDp);
+  Shifting s(numerics(true), kH, kDp, kRho0 * kDp * kDp);
   const double dt = 0.2 * kH / 10.0;  // the CFL step of c0 = 10 m/s
   auto rms_gradient = [&] {
     double sum = 0.0;
@@ -191,7 +194,7 @@ TEST_CASE("shifting: a disordered block becomes more even") {
   const double start = rms_gradient();
   double previous = start;
   for (int k = 0; k < 20; ++k) {
-    s.compute(B.P, I.shift(), dt);
+    s.compute(B.P, B.cells, 1, I.shift(), dt);
     s.apply(B.P);
     I.compute(B.P, B.cells);
     CAPTURE(k);
@@ -199,4 +202,104 @@ TEST_CASE("shifting: a disordered block becomes more even") {
     previous = rms_gradient();
   }
   CHECK(previous < 0.7 * start);
+}
+
+namespace {
+
+Numerics tangential() {
+  Numerics nm = numerics(true);
+  nm.shift_near_surface = ShiftSurfaceType::Tangential;
+  return nm;
+}
+
+/// The mean height (m) of the fluid particles of the block's middle third (by x) that started
+/// in its top four rows: how far shifting has moved its free surface.
+double top_level(const Block& B, const std::vector<std::int32_t>& top_ids) {
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < B.P.size(); ++i)
+    if (std::binary_search(top_ids.begin(), top_ids.end(), B.P.id[i])) sum += B.P.y[i], ++n;
+  return sum / n;
+}
+
+}  // namespace
+
+TEST_CASE("shifting: the block's zones and normals for the tangential shift") {
+  Block B;
+  Interaction I(tangential(), kH, constants());
+  I.compute(B.P, B.cells);
+  Shifting s(tangential(), kH, kDp, kRho0 * kDp * kDp);
+  s.compute(B.P, B.cells, 1, I.shift(), 1e-4);
+  using Zone = Shifting::Zone;
+  const std::vector<Zone>& zone = s.zones();
+  int counted[4] = {0, 0, 0, 0};
+  for (std::size_t i = 0; i < B.P.size(); ++i) {
+    if (!B.P.is_fluid(i)) continue;
+    const double x = B.P.x[i], y = B.P.y[i], top = kRows * kDp;
+    if (x < 3.0 * kH || x > kColumns * kDp - 3.0 * kH) continue;  // away from the free sides
+    CAPTURE(x);
+    CAPTURE(y);
+    CAPTURE(static_cast<int>(zone[i]));
+    ++counted[static_cast<int>(zone[i])];
+    if (y > top - kDp) CHECK(zone[i] == Zone::Surface);
+    if (y < top - kDp && y > top - 2.0 * kH) CHECK(zone[i] == Zone::NearSurface);
+    if (y < top - 2.0 * kH - kDp) CHECK(zone[i] == Zone::Inside);  // the wall rows included
+  }
+  CHECK(counted[static_cast<int>(Zone::Surface)] > 15);
+  CHECK(counted[static_cast<int>(Zone::NearSurface)] > 30);
+  CHECK(counted[static_cast<int>(Zone::Fixed)] == 0);
+}
+
+TEST_CASE("shifting: the tangential shift keeps a jittered block's free surface where it is") {
+  // A block jittered by up to 0.2 dp is shifted 40 times in a 1 m/s flow (positions only). The
+  // scaled shift lifts its free surface (docs/validation.md §4.12 measured about 0.1 dp in a
+  // wave flume); the tangential one should leave it within a few hundredths of dp.
+  for (const bool tangent : {false, true}) {
+    Block B(0.2);
+    const Numerics nm = tangent ? tangential() : numerics(true);
+    Interaction I(nm, kH, constants());
+    Shifting s(nm, kH, kDp, kRho0 * kDp * kDp);
+    std::vector<std::int32_t> top_ids;
+    for (std::size_t i = 0; i < B.P.size(); ++i)
+      if (B.P.is_fluid(i) && B.P.y[i] > (kRows - 4) * kDp && B.P.x[i] > kColumns * kDp / 3.0 &&
+          B.P.x[i] < 2.0 * kColumns * kDp / 3.0)
+        top_ids.push_back(B.P.id[i]);
+    std::sort(top_ids.begin(), top_ids.end());
+    for (std::size_t i = 0; i < B.P.size(); ++i) B.P.u[i] = 1.0f, B.P.v[i] = 0.0f;
+    const double start = top_level(B, top_ids);
+    const double dt = 0.2 * kH / 10.0;
+    for (int k = 0; k < 40; ++k) {
+      I.compute(B.P, B.cells);
+      s.compute(B.P, B.cells, 1, I.shift(), dt);
+      s.apply(B.P);
+    }
+    const double rise = (top_level(B, top_ids) - start) / kDp;
+    CAPTURE(tangent);
+    if (tangent)
+      CHECK(std::fabs(rise) < 0.02);  // measured: +0.008 dp
+    else
+      CHECK(rise > 0.04);  // measured: +0.072 dp
+  }
+}
+
+TEST_CASE("shifting: the tangential shifts are the same on any number of threads") {
+  Block B(0.15);
+  for (std::size_t i = 0; i < B.P.size(); ++i) B.P.u[i] = 1.0f, B.P.v[i] = 0.5f;
+  const int default_threads = omp_get_max_threads();
+  std::vector<double> dx, dy;
+  for (const int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    Interaction I(tangential(), kH, constants());
+    I.compute(B.P, B.cells);
+    Shifting s(tangential(), kH, kDp, kRho0 * kDp * kDp);
+    s.compute(B.P, B.cells, 1, I.shift(), 1e-3);
+    CAPTURE(threads);
+    if (threads == 1) dx = s.dx(), dy = s.dy();
+    CHECK(s.dx() == dx);
+    CHECK(s.dy() == dy);
+  }
+  omp_set_num_threads(default_threads);
+  bool moved = false;
+  for (const double d : dx) moved = moved || d != 0.0;
+  CHECK(moved);
 }

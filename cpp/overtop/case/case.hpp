@@ -33,6 +33,7 @@ enum class ViscosityType { Artificial, Laminar, LaminarSPS };
 enum class BoundaryType { DBC, MDBC, MonaghanKos };
 enum class WallFrictionType { None, LogLaw };
 enum class ShiftingType { None, Fickian };
+enum class ShiftSurfaceType { Scaled, Tangential };
 enum class IntegratorType { Symplectic, Verlet };
 enum class NeighbourSearchType { CellList, BruteForce };
 
@@ -131,11 +132,13 @@ struct Numerics {
   int boundary_layers = 3;
   WallFrictionType wall_friction = WallFrictionType::None;
   double wall_roughness = 0.0;  // m, equivalent sand roughness k_s of the walls
-  // Particle shifting (physics/shifting.hpp): dr = -A h |u| dt grad C, off below div r =
-  // shift_surface.
+  // Particle shifting (physics/shifting.hpp): dr = -A h |u| dt grad C; particles with div r
+  // below shift_surface are on the free surface, where (and near which) shift_near_surface
+  // says what is left of the shift.
   ShiftingType shifting = ShiftingType::None;
   double shift_coefficient = 2.0;  // A
   double shift_surface = 1.5;      // div r threshold of the free surface (2 inside the fluid)
+  ShiftSurfaceType shift_near_surface = ShiftSurfaceType::Scaled;
   IntegratorType integrator = IntegratorType::Symplectic;
   int verlet_steps = 40;  // Verlet: an Euler step every N steps
   double cfl = 0.2;

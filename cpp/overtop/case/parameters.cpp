@@ -60,6 +60,13 @@ const std::vector<std::pair<std::string, ShiftingType>>& enum_names<ShiftingType
 }
 
 template <>
+const std::vector<std::pair<std::string, ShiftSurfaceType>>& enum_names<ShiftSurfaceType>() {
+  static const std::vector<std::pair<std::string, ShiftSurfaceType>> names = {
+      {"scaled", ShiftSurfaceType::Scaled}, {"tangential", ShiftSurfaceType::Tangential}};
+  return names;
+}
+
+template <>
 const std::vector<std::pair<std::string, IntegratorType>>& enum_names<IntegratorType>() {
   static const std::vector<std::pair<std::string, IntegratorType>> names = {
       {"symplectic", IntegratorType::Symplectic}, {"verlet", IntegratorType::Verlet}};
@@ -283,8 +290,14 @@ std::vector<ParameterInfo> build_registry() {
       real("numerics.shifting.coefficient", "", n.shift_coefficient, Bounds::open_closed(0, 10),
            "shifting coefficient A"),
       real("numerics.shifting.surface_threshold", "", n.shift_surface, Bounds::closed_open(0, 2),
-           "divergence of position below which a particle is at the free surface and is not "
-           "shifted (2 inside the fluid in 2D)"),
+           "divergence of position below which a particle is on the free surface (2 inside the "
+           "fluid in 2D)"),
+      choice("numerics.shifting.surface", n.shift_near_surface,
+             "the shift at and near the free surface: scaled (zero on it, scaled by div r "
+             "below it) or tangential (its normal part removed on it and within h of it, "
+             "tapering to the full shift one kernel support away; none on the surface where it "
+             "touches a wall or turns sharply, after Sun et al. 2017 and DualSPHysics's advanced "
+             "shifting)"),
       choice(
           "numerics.boundary", n.boundary,
           "wall model: dynamic boundary particles (dbc), modified dynamic boundary particles with "

@@ -786,10 +786,11 @@ void parse_numerics(const toml::table& root, Case& c) {
   read(visc, "numerics.viscosity.sps_cs", n.sps_cs);
   read(visc, "numerics.viscosity.sps_ci", n.sps_ci);
   const toml::table& sh =
-      section(t, "numerics", "shifting", {"scheme", "coefficient", "surface_threshold"});
+      section(t, "numerics", "shifting", {"scheme", "coefficient", "surface_threshold", "surface"});
   read(sh, "numerics.shifting.scheme", n.shifting);
   read(sh, "numerics.shifting.coefficient", n.shift_coefficient);
   read(sh, "numerics.shifting.surface_threshold", n.shift_surface);
+  read(sh, "numerics.shifting.surface", n.shift_near_surface);
   read(t, "numerics.boundary", n.boundary);
   read(t, "numerics.boundary_layers", n.boundary_layers);
   read(t, "numerics.wall_friction", n.wall_friction);

@@ -329,7 +329,8 @@ void Simulation::build_scene() {
   k.sps_smag = static_cast<float>((nm.sps_cs * dp) * (nm.sps_cs * dp));
   k.sps_blin = static_cast<float>(2.0 / 3.0 * nm.sps_ci * dp * dp);
   interaction_ = std::make_unique<Interaction>(nm, res_.h, k);
-  if (nm.shifting == ShiftingType::Fickian) shifting_ = std::make_unique<Shifting>(nm, res_.h, dp);
+  if (nm.shifting == ShiftingType::Fickian)
+    shifting_ = std::make_unique<Shifting>(nm, res_.h, dp, res_.mass);
   integrator_ = make_integrator(nm, c.rho0);
   define_series();
   move_walls(P_, 0.0);
@@ -363,7 +364,10 @@ std::string Simulation::physics_description() const {
          fmt(case_.numerics.wall_roughness) + " m";
   if (shifting_)
     d += "; shifting Fickian (Lind et al. 2012), A " + fmt(case_.numerics.shift_coefficient) +
-         ", free surface below div r " + fmt(case_.numerics.shift_surface);
+         ", free surface below div r " + fmt(case_.numerics.shift_surface) +
+         (case_.numerics.shift_near_surface == ShiftSurfaceType::Tangential
+              ? ", tangential on and near it (Sun et al. 2017)"
+              : ", scaled by div r near it");
   if (paddle_) d += "; " + paddle_->description();
   if (absorber_)
     d += "; active absorption at the paddle (Schaffer & Klopman 2000, shallow-water gain sqrt(g/d) "
@@ -481,7 +485,8 @@ void Simulation::step() {
                               " s (numerics.dt_min)",
                           t_, step_, {}, {});
   const double absorb_error = absorber_ ? absorb_measure() : 0.0;
-  if (shifting_) shifting_->compute(P_, interaction_->shift(), dt_);
+  if (shifting_)
+    shifting_->compute(P_, *cells_, interaction_->cell_reach(), interaction_->shift(), dt_);
   integrator_->advance(
       P_, t_, dt_, [this] { return evaluate(false); },
       [this](Particles& P, double t) { move_walls(P, t); });
