@@ -276,9 +276,9 @@ TEST_CASE("shifting: the tangential shift keeps a jittered block's free surface 
     const double rise = (top_level(B, top_ids) - start) / kDp;
     CAPTURE(tangent);
     if (tangent)
-      CHECK(std::fabs(rise) < 0.02);  // measured: +0.008 dp
+      CHECK(std::fabs(rise) < 0.02);  // measured (first version): +0.008 dp
     else
-      CHECK(rise > 0.04);  // measured: +0.072 dp
+      CHECK(rise > 0.04);  // measured (first version): +0.072 dp
   }
 }
 
