@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "kernels/kernels.hpp"
+#include "measures/free_surface.hpp"
 
 namespace overtop {
 
@@ -76,21 +77,15 @@ void Shifting::keep_tangential(const Particles& P, const CellList& cells, int re
 #pragma omp parallel for schedule(dynamic, 64)
     for (std::size_t i = 0; i < n; ++i) {
       if (zone_[i] != Zone::Surface) continue;
-      const double xi = P.x[i], yi = P.y[i];
-      double lxx = 0.0, lxy = 0.0, lyy = 0.0;
-      cells.for_each_range(xi, yi, reach, [&](std::size_t b, std::size_t e) {
-        for (std::size_t j = b; j < e; ++j) {
-          const double rx = xi - P.x[j], ry = yi - P.y[j], r2 = rx * rx + ry * ry;
-          if (r2 >= support2) continue;
-          if (j != i) {
-            const double VF = mass_ / P.rho[j] * K.F(static_cast<float>(std::sqrt(r2)));
-            lxx -= VF * rx * rx, lxy -= VF * rx * ry, lyy -= VF * ry * ry;
-          }
-          if (tag_[j] == kWall) continue;
+      const measures::Renormalisation L =
+          measures::renormalisation(P, cells, reach, K, mass_, i, [&](std::size_t j) {
+            if (tag_[j] == kWall) return;
 #pragma omp atomic write
-          near_[j] = 1;
-        }
-      });
+            near_[j] = 1;
+          });
+#pragma omp atomic write
+      near_[i] = 1;
+      const double lxx = L.xx, lxy = L.xy, lyy = L.yy;
       const double det = lxx * lyy - lxy * lxy;
       double mx = gcx[i], my = gcy[i];
       if (det > 1e-6) {

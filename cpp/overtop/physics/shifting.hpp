@@ -22,8 +22,8 @@
 //    particle touches a wall (a swash tongue) or the surface turns by more than 30 degrees
 //    between neighbours, the normal is not to be trusted: no shift there, nor within h of such
 //    a tongue on a wall (as DualSPHysics does).
-// grad C and div r come from the pair loop (ShiftField); L is summed here, for the surface
-// particles only.
+// grad C and div r come from the pair loop (ShiftField); L, for the surface particles only, from
+// the free-surface measure's measures::renormalisation.
 #pragma once
 
 #include <cstdint>
