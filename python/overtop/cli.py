@@ -119,12 +119,27 @@ def _cmd_validation(args: argparse.Namespace) -> int:
         resolution = float(args.resolution)
     except ValueError:
         pass
+    from .validation.baldock2012 import STUDY, load_rows, study_name
+
+    source = args.study
+    if source != STUDY:
+        # a row file: check it (every kind asked for) before anything runs
+        try:
+            found = {kind: len(load_rows(kind, source)) for kind in kinds}
+        except ValueError as e:
+            raise SystemExit(f"overtop validation: {e}") from None
+        if not any(found.values()):
+            raise SystemExit(f"overtop validation: {source}: no {' or '.join(kinds)} rows (a "
+                             "run-up row file has the column R_over_d, an overtopping one "
+                             "V_L_per_m and Z_m)")
+    study = study_name(source)
+    output = args.output or f"runs/{study}"
     if args.write_cases:
         from .validation.baldock2012 import write_case_files
 
         for path in write_case_files(args.write_cases, resolution, kinds,
                                      _numerics_overrides(args.numerics or []) or None,
-                                     args.wave_theory):
+                                     args.wave_theory, source):
             print(path)
         return 0
     try:
@@ -136,20 +151,23 @@ def _cmd_validation(args: argparse.Namespace) -> int:
     if args.members < 1:
         raise SystemExit(f"overtop validation: --members {args.members}: expected at least 1 "
                          "(runs per row)")
-    records = run_validation(kinds, resolution, args.output, jobs=args.jobs,
+    records = run_validation(kinds, resolution, output, jobs=args.jobs,
                              threads=args.threads, rows=rows, numerics=numerics or None,
                              members=args.members, theory=args.wave_theory,
-                             calibrate_toe=args.calibrate_toe)
-    for path in write_outputs(records, args.output):
+                             calibrate_toe=args.calibrate_toe, source=source)
+    for path in write_outputs(records, output, study):
         print(path)
     for kind in kinds:
         s = summarise(records, kind)
         if s:
+            reference = (f" ({'earlier SPH' if source == STUDY else 'reference'}: "
+                         f"{s['earlier_mean_abs_error_pct']:.1f} %, "
+                         f"{s['earlier_max_abs_error_pct']:.1f} %)"
+                         if s["earlier_mean_abs_error_pct"] == s["earlier_mean_abs_error_pct"]
+                         else "")
             print(f"{kind}: mean |error| {s['mean_abs_error_pct']:.1f} %, max "
-                  f"{s['max_abs_error_pct']:.1f} %, bias {s['bias_pct']:+.1f} % "
-                  f"(earlier SPH: {s['earlier_mean_abs_error_pct']:.1f} %, "
-                  f"{s['earlier_max_abs_error_pct']:.1f} %); median "
-                  f"{s['median_wall_time_s']:.0f} s per case"
+                  f"{s['max_abs_error_pct']:.1f} %, bias {s['bias_pct']:+.1f} %{reference}; "
+                  f"median {s['median_wall_time_s']:.0f} s per case"
                   + (f"; members' errors span {s['median_member_range_pct']:.1f} points "
                      "(median over rows)" if "median_member_range_pct" in s else ""),
                   file=sys.stderr)
@@ -195,12 +213,22 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=_cmd_runup)
 
-    p = sub.add_parser("validation", help="run the Baldock et al. (2012) validation campaign")
-    p.add_argument("study", choices=["baldock2012"])
+    p = sub.add_parser(
+        "validation", help="run the Baldock et al. (2012) validation campaign, or any "
+        "laboratory rows through the same template",
+        description="Runs every laboratory row through the solitary-beach template "
+        "(overtop.scenes.solitary_beach) with the same physics, and writes a table, a summary "
+        "and plots against the laboratory. STUDY is baldock2012 (the built-in rows) or a CSV "
+        "file of rows: columns d_m, H_m (at the toe), tan_beta, and R_over_d (run-up rows) or "
+        "Z_m and V_L_per_m (overtopping rows, L per m of crest); optional crest_width_m and "
+        "reference_R_over_d / reference_V_L_per_m (another model's values); '#' lines are "
+        "comments.")
+    p.add_argument("study", metavar="STUDY", help="baldock2012, or a CSV file of rows")
     p.add_argument("--kind", choices=["runup", "overtopping", "all"], default="all")
     p.add_argument("--resolution", default="medium",
                    help="coarse | medium | fine, or a particle spacing dp in m")
-    p.add_argument("-o", "--output", default="runs/baldock2012", help="output folder")
+    p.add_argument("-o", "--output", help="output folder (default runs/STUDY, a row file's "
+                   "name without .csv)")
     p.add_argument("-j", "--jobs", type=int, default=1, help="cases run at once")
     p.add_argument("-t", "--threads", type=int, default=0, help="threads per case")
     p.add_argument("--rows", help="comma-separated row indices (default: all rows)")

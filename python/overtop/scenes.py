@@ -125,6 +125,7 @@ def solitary_beach(
     height: float,
     tan_beta: float,
     freeboard: float | None = None,
+    crest_width: float = 0.0,
     resolution: str | float = "medium",
     name: str | None = None,
     numerics: dict[str, Any] | None = None,
@@ -138,7 +139,13 @@ def solitary_beach(
 ) -> dict[str, Any]:
     """Case dict: a solitary wave of height H (m) at the toe of a plane beach of slope tan_beta
     in still water of depth d (m); with a freeboard Z (m) the beach is truncated at a crest
-    Z above still water and the volume passing the crest edge is measured.
+    Z above still water and the volume passing the crest's landward edge is measured.
+
+    ``crest_width`` (m, with a freeboard only): a horizontal crest of that width behind the top
+    of the slope; the control section is its landward edge, where the water leaves the crest
+    (0, the default: the slope ends at a sharp crest edge, Baldock et al.'s truncated beach).
+    Behind the section lies the collection tank: water there below the crest is retired into
+    the counted sink, so the volume does not depend on what stands behind the crest.
 
     ``generation``: ``"initial-condition"`` (the template) sets the wave in the domain a wave
     length ahead of the toe; ``"piston"`` makes it with a piston paddle (Rayleigh/Goring
@@ -173,11 +180,17 @@ def solitary_beach(
     if not math.isfinite(crest_shift) or abs(crest_shift) > dp:
         raise ValueError(f"crest_shift: must be within one spacing (|shift| <= {dp:g} m), "
                          f"got {crest_shift!r}")
+    if not (math.isfinite(crest_width) and crest_width >= 0.0):
+        raise ValueError(f"crest_width: must be >= 0 m, got {crest_width!r}")
+    if crest_width > 0.0 and freeboard is None:
+        raise ValueError("crest_width: a crest needs a freeboard (the beach is truncated at "
+                         "Z above still water)")
     if crest_shift != 0.0 and generation == "piston":
         raise ValueError("crest_shift: only for generation='initial-condition' (the piston "
                          "paddle places the wave itself)")
     shoreline = depth / tan_beta
-    x_end = geo.x_top + 4 * dp if freeboard is not None else geo.x_top + 2 * dp
+    x_rear = geo.x_top + crest_width  # the crest's landward edge: the control section
+    x_end = x_rear + 4 * dp if freeboard is not None else geo.x_top + 2 * dp
     piston = generation == "piston"
     # The fluid's left end: the end wall behind the wave, or the paddle's face.
     x_left = -flat_length if piston else geo.x_start
@@ -187,6 +200,8 @@ def solitary_beach(
         [0.0, 0.0],
         [geo.x_top, geo.y_top],
     ]
+    if crest_width > 0.0:
+        walls.append([x_rear, geo.y_top])
     if piston:
         # The bed runs on behind the paddle (it slides over it); the paddle is its own wall.
         walls = [[x_left - 4 * dp, 0.0]] + walls[2:]
@@ -209,15 +224,19 @@ def solitary_beach(
         # Water past the crest edge that has fallen below the crest is in the collection tank:
         # it is retired there, so it can neither run back across the section nor creep under
         # the slope's end, and the scene does not simulate the tank.
-        measure["overtopping"] = {"x": round(geo.x_top, 6), "sink_below": round(geo.y_top, 6)}
+        measure["overtopping"] = {"x": round(x_rear, 6), "sink_below": round(geo.y_top, 6)}
     label = name or (
         f"beach_d{depth:g}_H{height:g}" + (f"_Z{freeboard:g}" if freeboard is not None else "")
-        + f"_dp{dp:.4g}"
+        + (f"_B{crest_width:g}" if crest_width > 0.0 else "") + f"_dp{dp:.4g}"
     )
     wall_list: list[dict[str, Any]] = [
         {"name": "beach", "points": [[round(a, 6), round(b, 6)] for a, b in walls]}]
     wave: dict[str, Any] = {"type": "solitary", "theory": theory, "height": height}
     t_end = geo.end_time
+    if crest_width > 0.0:
+        # the cap allows for the water's crossing of the crest at the speed of a bore of the
+        # run-up estimate's excess over the crest (at least 5 % of d)
+        t_end += crest_width / math.sqrt(G * max(geo.runup_estimate - freeboard, 0.05 * depth))
     if piston:
         wall_list.insert(0, {"name": "paddle", "motion": "piston",
                              "points": [[round(x_left, 6), round(depth + 3 * height, 6)],

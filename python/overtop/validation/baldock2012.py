@@ -14,6 +14,7 @@ from __future__ import annotations
 import csv
 import hashlib
 import json
+import math
 import os
 import time
 from collections.abc import Sequence
@@ -49,35 +50,102 @@ class Row:
     H: float  # wave height at the toe, m
     Z: float | None  # crest freeboard above still water, m (overtopping)
     lab: float  # R/d or V (L/m)
-    earlier_sph: float  # the earlier SPH study's value, same unit
+    earlier_sph: float  # a reference model's value, same unit (NaN: none)
+    tan_beta: float = TAN_BETA  # the beach slope
+    crest_width: float = 0.0  # m, the crest behind the slope (overtopping)
 
     @property
     def label(self) -> str:
         z = f"_Z{self.Z:g}" if self.Z is not None else ""
-        return f"{self.kind}_d{self.d:g}_H{self.H:g}{z}"
+        b = f"_B{self.crest_width:g}" if self.crest_width > 0.0 else ""
+        s = f"_tanb{self.tan_beta:g}" if self.tan_beta != TAN_BETA else ""
+        return f"{self.kind}_d{self.d:g}_H{self.H:g}{z}{b}{s}"
+
+
+#: The built-in study; any other source is a CSV file of laboratory rows (:func:`load_rows`).
+STUDY = "baldock2012"
+
+#: A row file's columns: the lab value by kind, and the optional reference model's value
+#: (Baldock et al.'s file names the earlier SPH study's "thesis_sph_...").
+LAB_COLUMNS = {"runup": "R_over_d", "overtopping": "V_L_per_m"}
+REFERENCE_COLUMNS = {"runup": ("reference_R_over_d", "thesis_sph_R_over_d"),
+                     "overtopping": ("reference_V_L_per_m", "thesis_sph_V_L_per_m")}
 
 
 def _read_csv(name: str) -> list[dict[str, str]]:
     text = resources.files("overtop").joinpath("data", name).read_text(encoding="utf-8")
-    lines = [ln for ln in text.splitlines() if ln and not ln.startswith("#")]
+    return _csv_records(text)
+
+
+def _csv_records(text: str) -> list[dict[str, str]]:
+    lines = [ln for ln in text.splitlines() if ln.strip() and not ln.startswith("#")]
     return list(csv.DictReader(lines))
 
 
-def load_rows(kind: str) -> list[Row]:
-    """The laboratory rows of one kind ("runup" or "overtopping")."""
-    if kind == "runup":
-        return [
-            Row("runup", float(r["d_m"]), float(r["H_m"]), None, float(r["R_over_d"]),
-                float(r["thesis_sph_R_over_d"]))
-            for r in _read_csv("baldock2012_runup.csv")
-        ]
-    if kind == "overtopping":
-        return [
-            Row("overtopping", float(r["d_m"]), float(r["H_m"]), float(r["Z_m"]),
-                float(r["V_L_per_m"]), float(r["thesis_sph_V_L_per_m"]))
-            for r in _read_csv("baldock2012_overtopping.csv")
-        ]
-    raise ValueError(f"kind: expected one of {KINDS}, got {kind!r}")
+def study_name(source: str | os.PathLike[str]) -> str:
+    """The name a study's outputs carry: ``baldock2012``, or a row file's stem."""
+    return STUDY if str(source) == STUDY else Path(source).stem
+
+
+def load_rows(kind: str, source: str | os.PathLike[str] = STUDY) -> list[Row]:
+    """The laboratory rows of one kind ("runup" or "overtopping"): Baldock et al.'s (2012), or
+    those of a CSV file (``#`` lines are comments, for the source and its units).
+
+    A row file has the columns ``d_m`` and ``H_m`` (the depth and the wave height at the toe,
+    m), ``tan_beta`` (the beach slope), and the laboratory value: ``R_over_d`` (run-up rows) or
+    ``V_L_per_m`` with ``Z_m`` (overtopping rows: the volume in L per metre of crest, the crest's
+    freeboard in m). Optional: ``crest_width_m`` (m, default 0: the slope ends at the crest
+    edge) and ``reference_R_over_d`` / ``reference_V_L_per_m``, another model's value to show
+    beside ours. A file without the kind's lab column has no rows of that kind.
+    """
+    if kind not in KINDS:
+        raise ValueError(f"kind: expected one of {KINDS}, got {kind!r}")
+    if str(source) == STUDY:
+        name = "baldock2012_runup.csv" if kind == "runup" else "baldock2012_overtopping.csv"
+        return _rows(kind, _read_csv(name), name, TAN_BETA)
+    path = Path(source)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as e:
+        raise ValueError(f"rows: cannot read {path}: {e.strerror}") from None
+    return _rows(kind, _csv_records(text), path.name, None)
+
+
+def _rows(kind: str, records: list[dict[str, str]], name: str,
+          tan_beta: float | None) -> list[Row]:
+    """Rows of one kind from a row file's records; tan_beta: the study's slope, else the
+    file's ``tan_beta`` column."""
+    if not records:
+        raise ValueError(f"rows: {name} has no data rows")
+    header = list(records[0])
+    lab = LAB_COLUMNS[kind]
+    if lab not in header:
+        return []
+    needed = ["d_m", "H_m", lab] + (["Z_m"] if kind == "overtopping" else [])
+    needed += ["tan_beta"] if tan_beta is None else []
+    missing = [c for c in needed if c not in header]
+    if missing:
+        raise ValueError(f"rows: {name} has no column {missing[0]!r} (columns: "
+                         f"{', '.join(header)}; {kind} rows need {', '.join(needed)})")
+    reference = next((c for c in REFERENCE_COLUMNS[kind] if c in header), None)
+    rows = []
+    for number, r in enumerate(records, start=1):
+        def value(column: str, default: float | None = None, *, r: dict[str, str] = r,
+                  number: int = number) -> float:
+            cell = (r.get(column) or "").strip()
+            if not cell and default is not None:
+                return default
+            try:
+                return float(cell)
+            except ValueError:
+                raise ValueError(f"rows: {name} row {number}: {column} = {cell!r} is not a "
+                                 "number") from None
+        rows.append(Row(kind, value("d_m"), value("H_m"),
+                        value("Z_m") if kind == "overtopping" else None, value(lab),
+                        value(reference, math.nan) if reference else math.nan,
+                        tan_beta if tan_beta is not None else value("tan_beta"),
+                        value("crest_width_m", 0.0) if kind == "overtopping" else 0.0))
+    return rows
 
 
 def find_row(kind: str, depth: float, height: float,
@@ -111,7 +179,8 @@ def build_cases(
     for r in rows:
         dp = resolution_dp(resolution, r.d, r.H)
         cases.append(solitary_beach(
-            depth=r.d, height=r.H, tan_beta=TAN_BETA, freeboard=r.Z, resolution=resolution,
+            depth=r.d, height=r.H, tan_beta=r.tan_beta, freeboard=r.Z,
+            crest_width=r.crest_width, resolution=resolution,
             numerics=numerics, threads=threads,
             name=f"{r.label}_{tag}" + (f"_m{member}" if member else ""), output_interval=0.25,
             crest_shift=round(member / members * dp, 6),
@@ -122,33 +191,38 @@ def build_cases(
 def write_case_files(
     out_dir: str | os.PathLike[str], resolution: str | float = 0.014,
     kinds: Sequence[str] = KINDS, numerics: dict[str, Any] | None = None,
-    theory: str | None = None,
+    theory: str | None = None, source: str | os.PathLike[str] = STUDY,
 ) -> list[Path]:
     """Writes every row's case as a TOML file into out_dir (``<label>.toml``), generated by
     :func:`build_cases` from the template (with ``numerics`` and ``theory`` as there), for
     ``overtop run`` or to read: the files that ``cases/baldock2012/`` holds
-    (``overtop validation baldock2012 --write-cases DIR``)."""
+    (``overtop validation baldock2012 --write-cases DIR``); ``source``: the rows
+    (:func:`load_rows`)."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     paths = []
+    study = ("Baldock, Peiris & Hogg (2012)" if str(source) == STUDY
+             else f"{Path(source).name}")
     for kind in kinds:
-        rows = load_rows(kind)
+        rows = load_rows(kind, source)
         cases = build_cases(rows, resolution, numerics, theory=theory)
         for r, case in zip(rows, cases, strict=True):
             z = f", Z = {r.Z:g} m" if r.Z is not None else ""
+            b = f", crest width {r.crest_width:g} m" if r.crest_width > 0.0 else ""
             unit = "R/d" if kind == "runup" else "V, L/m"
             lines = [
-                f"Baldock, Peiris & Hogg (2012), {kind} row: d = {r.d:g} m, H = {r.H:g} m at the "
-                f"toe{z}; laboratory {r.lab:g} ({unit}).",
+                f"{study}, {kind} row: d = {r.d:g} m, H = {r.H:g} m at the toe, tan beta = "
+                f"{r.tan_beta:g}{z}{b}; laboratory {r.lab:g} ({unit}).",
                 "Generated from the template (overtop.scenes.solitary_beach) by",
-                f"  overtop validation baldock2012 --write-cases DIR --resolution {resolution}",
+                f"  overtop validation {source} --write-cases DIR --resolution {resolution}",
             ]
             if numerics:
                 lines.append(f"  with numerics {json.dumps(numerics)}")
             if theory:
                 lines.append(f"  with --wave-theory {theory}")
-            lines.append("Edit the template, not this file: tests/test_scenes.py checks that "
-                         "they agree.")
+            if str(source) == STUDY:
+                lines.append("Edit the template, not this file: tests/test_scenes.py checks "
+                             "that they agree.")
             header = "".join(f"# {line}\n" for line in lines)
             path = out / f"{r.label}.toml"
             validate_case_dict(case)  # only a valid case is written
@@ -257,8 +331,10 @@ def run_validation(
     members: int = 1,
     theory: str | None = None,
     calibrate_toe: bool = False,
+    source: str | os.PathLike[str] = STUDY,
 ) -> list[dict[str, Any]]:
     """Runs the campaign (resumable: finished cases are read back), returns one record per row.
+    ``source``: the laboratory rows, Baldock et al.'s (2012) or a CSV file's (:func:`load_rows`).
 
     With ``calibrate_toe`` each case's input wave.height is first corrected by short runs
     (:func:`_calibrate_at_toe`) so that the crest at the toe gauge is the laboratory's H,
@@ -274,7 +350,7 @@ def run_validation(
     out.mkdir(parents=True, exist_ok=True)
     work: list[tuple[Row, dict[str, Any], str, bool]] = []
     for kind in kinds:
-        selected = load_rows(kind)
+        selected = load_rows(kind, source)
         if rows is not None:
             selected = [selected[i] for i in rows if i < len(selected)]
         for m in range(members):
@@ -286,10 +362,9 @@ def run_validation(
     else:
         with ProcessPoolExecutor(max_workers=jobs) as pool:
             done = list(pool.map(_run_one, work))
-    by_row: dict[tuple[str, float, float, float | None], list[dict[str, Any]]] = {}
+    by_row: dict[Row, list[dict[str, Any]]] = {}
     for w, record in zip(work, done, strict=True):
-        row = w[0]
-        by_row.setdefault((row.kind, row.d, row.H, row.Z), []).append(record)
+        by_row.setdefault(w[0], []).append(record)
     return [combine_members(group) for group in by_row.values()]
 
 
@@ -330,25 +405,28 @@ def combine_members(group: Sequence[dict[str, Any]]) -> dict[str, Any]:
 
 
 def summarise(records: Sequence[dict[str, Any]], kind: str) -> dict[str, float]:
-    """Mean and max |error| (%), bias (mean signed error, %), for SPH and the earlier study;
-    with ensembles also the median and largest range of the members' errors (% points)."""
+    """Mean and max |error| (%), bias (mean signed error, %), for SPH and the reference model
+    (the earlier study's, over the rows that have one; NaN where none has); with ensembles also
+    the median and largest range of the members' errors (% points)."""
     ok = [r for r in records if r["kind"] == kind and "error_pct" in r]
     if not ok:
         return {}
     e = np.array([r["error_pct"] for r in ok])
-    p = np.array([r["earlier_error_pct"] for r in ok])
+    p = np.array([r["earlier_error_pct"] for r in ok], dtype=float)
+    p = p[np.isfinite(p)]
     w = np.array([r["wall_time_s"] for r in ok])
     spread = [r["error_max_pct"] - r["error_min_pct"] for r in ok if r.get("members", 1) > 1]
     extra = {"members": max(r.get("members", 1) for r in ok)}
     if spread:
         extra["median_member_range_pct"] = float(np.median(spread))
         extra["max_member_range_pct"] = float(np.max(spread))
+    nan = float("nan")
     return {**extra,
         "cases": len(ok), "mean_abs_error_pct": float(np.mean(np.abs(e))),
         "max_abs_error_pct": float(np.max(np.abs(e))), "bias_pct": float(np.mean(e)),
-        "earlier_mean_abs_error_pct": float(np.mean(np.abs(p))),
-        "earlier_max_abs_error_pct": float(np.max(np.abs(p))),
-        "earlier_bias_pct": float(np.mean(p)),
+        "earlier_mean_abs_error_pct": float(np.mean(np.abs(p))) if p.size else nan,
+        "earlier_max_abs_error_pct": float(np.max(np.abs(p))) if p.size else nan,
+        "earlier_bias_pct": float(np.mean(p)) if p.size else nan,
         "median_wall_time_s": float(np.median(w)), "max_wall_time_s": float(np.max(w)),
     }
 
@@ -356,8 +434,10 @@ def summarise(records: Sequence[dict[str, Any]], kind: str) -> dict[str, float]:
 _COLOURS = ("tab:blue", "tab:red", "tab:green", "tab:purple", "tab:orange", "tab:brown")
 
 
-def write_outputs(records: Sequence[dict[str, Any]], out_dir: str | os.PathLike[str]) -> list[Path]:
-    """Table (CSV), summary (Markdown) and plots (PNG) of a campaign."""
+def write_outputs(records: Sequence[dict[str, Any]], out_dir: str | os.PathLike[str],
+                  study: str = STUDY) -> list[Path]:
+    """Table (CSV), summary (Markdown) and plots (PNG) of a campaign: ``<study>_table.csv``,
+    ``<study>_summary.md``, ``<study>_runup.png``, ``<study>_overtopping.png``."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -366,13 +446,16 @@ def write_outputs(records: Sequence[dict[str, Any]], out_dir: str | os.PathLike[
     out = Path(out_dir)
     paths = []
     keys = sorted({k for r in records for k in r if k != "Z"} | {"Z"})
-    table = out / "baldock2012_table.csv"
+    table = out / f"{study}_table.csv"
     with table.open("w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=keys)
         w.writeheader()
         w.writerows(records)
     paths.append(table)
-    lines = ["# Baldock et al. (2012): SPH vs laboratory vs the earlier SPH study", ""]
+    baldock = study == STUDY
+    title = "Baldock et al. (2012)" if baldock else study
+    reference = "earlier SPH study" if baldock else "reference"
+    lines = [f"# {title}: SPH vs laboratory vs the {reference}", ""]
     for kind in KINDS:
         s = summarise(records, kind)
         if not s:
@@ -381,32 +464,39 @@ def write_outputs(records: Sequence[dict[str, Any]], out_dir: str | os.PathLike[
         lines += [f"## {kind} ({s['cases']} cases, {unit})", "",
                   "| | mean abs error | max abs error | bias |", "|---|---|---|---|",
                   f"| overtop | {s['mean_abs_error_pct']:.1f} % | {s['max_abs_error_pct']:.1f} % "
-                  f"| {s['bias_pct']:+.1f} % |",
-                  f"| earlier SPH study | {s['earlier_mean_abs_error_pct']:.1f} % | "
-                  f"{s['earlier_max_abs_error_pct']:.1f} % | {s['earlier_bias_pct']:+.1f} % |", "",
-                  f"Wall time per case: median {s['median_wall_time_s']:.0f} s, "
+                  f"| {s['bias_pct']:+.1f} % |"]
+        if math.isfinite(s["earlier_mean_abs_error_pct"]):
+            lines += [f"| {reference} | {s['earlier_mean_abs_error_pct']:.1f} % | "
+                      f"{s['earlier_max_abs_error_pct']:.1f} % | {s['earlier_bias_pct']:+.1f} % |"]
+        lines += ["", f"Wall time per case: median {s['median_wall_time_s']:.0f} s, "
                   f"max {s['max_wall_time_s']:.0f} s.", ""]
         if "median_member_range_pct" in s:
             lines += [f"Each row is the median of {s['members']} runs with the wave shifted by a "
                       f"fraction of a spacing; the members' errors span "
                       f"{s['median_member_range_pct']:.1f} points (median over rows, largest "
                       f"{s['max_member_range_pct']:.1f}).", ""]
-        lines += ["| d (m) | H (m) | Z (m) | lab | overtop | error | members' errors | earlier "
-                  "| dp (m) | N | wall (s) | leaked (L/m) |",
-                  "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+        # a row file's beaches differ: their slope and crest width are columns
+        beach_columns = "" if baldock else "tan beta | crest (m) | "
+        lines += ["| d (m) | H (m) | Z (m) | " + beach_columns + "lab | overtop | error | "
+                  f"members' errors | {'earlier' if baldock else 'reference'} | dp (m) | N | "
+                  "wall (s) | leaked (L/m) |",
+                  "|---|---|---|" + ("" if baldock else "---|---|")
+                  + "---|---|---|---|---|---|---|---|---|"]
         for r in records:
             if r["kind"] != kind or "error_pct" not in r:
                 continue
             z = f"{r['Z']:g}" if r.get("Z") is not None else "-"
             span = (f"{r['error_min_pct']:+.1f} to {r['error_max_pct']:+.1f} %"
                     if r.get("members", 1) > 1 else "-")
+            where = ("" if baldock else
+                     f"{r.get('tan_beta', TAN_BETA):g} | {r.get('crest_width', 0.0):g} | ")
             lines.append(
-                f"| {r['d']:g} | {r['H']:g} | {z} | {r['lab']:.3f} | {r['sph']:.3f} | "
+                f"| {r['d']:g} | {r['H']:g} | {z} | {where}{r['lab']:.3f} | {r['sph']:.3f} | "
                 f"{r['error_pct']:+.1f} % | {span} | {r['earlier_sph']:.3f} | {r['dp']:.4f} | "
                 f"{r['n_particles']} | {r['wall_time_s']:.0f} | "
                 f"{r.get('leaked_L_per_m', float('nan')):.2f} |")
         lines.append("")
-    summary = out / "baldock2012_summary.md"
+    summary = out / f"{study}_summary.md"
     summary.write_text("\n".join(lines))
     paths.append(summary)
 
@@ -425,16 +515,26 @@ def write_outputs(records: Sequence[dict[str, Any]], out_dir: str | os.PathLike[
             ax.set_ylabel("V (L/m)")
         members = max(r.get("members", 1) for r in rs)
         ours = "overtop" + (f" (median, range of {members} members)" if members > 1 else "")
-        # one colour per depth (and freeboard): V against H per freeboard, R/d per depth
-        groups = sorted({(r["d"], r.get("Z")) for r in rs}, key=lambda g: (g[0], g[1] or 0.0))
-        for colour, (d, z) in zip(_COLOURS, groups, strict=False):
-            sel = np.array([r["d"] == d and r.get("Z") == z for r in rs])
+        # one colour per beach (depth, slope, freeboard, crest): V against H per freeboard, R/d
+        # per depth
+        def beach(r: dict[str, Any]) -> tuple[float, float, float, float]:
+            z = r.get("Z")
+            return (r["d"], r.get("tan_beta", TAN_BETA), -1.0 if z is None else z,
+                    r.get("crest_width", 0.0))
+
+        slopes = sorted({beach(r)[1] for r in rs})
+        for colour, key in zip(_COLOURS, sorted({beach(r) for r in rs}), strict=False):
+            sel = np.array([beach(r) == key for r in rs])
             g = [r for r, keep in zip(rs, sel, strict=True) if keep]
-            tag = f"d = {d:g} m" + (f", Z = {z:g} m" if z is not None else "")
+            d, tan_beta, z, width = key
+            tag = (f"d = {d:g} m" + (f", 1:{1 / tan_beta:.3g}" if len(slopes) > 1 else "")
+                   + (f", Z = {z:g} m" if z >= 0.0 else "")
+                   + (f", crest {width:g} m" if width > 0.0 else ""))
             ax.plot(x[sel], [r["lab"] for r in g], "o", color=colour,
-                    label=f"laboratory (Baldock et al. 2012), {tag}")
-            ax.plot(x[sel], [r["earlier_sph"] for r in g], "s", mfc="none", color=colour,
-                    alpha=0.7, label=f"earlier SPH study, {tag}")
+                    label=f"laboratory ({title}), {tag}")
+            if any(math.isfinite(r["earlier_sph"]) for r in g):
+                ax.plot(x[sel], [r["earlier_sph"] for r in g], "s", mfc="none", color=colour,
+                        alpha=0.7, label=f"{reference}, {tag}")
             sph = np.array([r["sph"] for r in g])
             lo = np.array([min(r.get("member_sph", [r["sph"]])) for r in g])
             hi = np.array([max(r.get("member_sph", [r["sph"]])) for r in g])
@@ -442,9 +542,10 @@ def write_outputs(records: Sequence[dict[str, Any]], out_dir: str | os.PathLike[
                         mfc="white", capsize=3, label=f"{ours}, {tag}")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
-        ax.set_title(f"Baldock et al. (2012) {kind}, 1:9.31 beach")
+        beaches = f"1:{1 / slopes[0]:.3g} beach" if len(slopes) == 1 else "several slopes"
+        ax.set_title(f"{title} {kind}, {beaches}")
         fig.tight_layout()
-        png = out / f"baldock2012_{kind}.png"
+        png = out / f"{study}_{kind}.png"
         fig.savefig(png, dpi=120)
         plt.close(fig)
         paths.append(png)
