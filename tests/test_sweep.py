@@ -583,16 +583,79 @@ def test_progress_bar_prints_on_change():
 
 
 def test_shipped_campaigns_expand():
+    """The shipped Baldock et al. (2012) campaigns build their cases with the solitary-beach
+    template: the same cases as `overtop validation baldock2012` (its 14 mm rows), names apart."""
+    from overtop.validation import build_cases, load_rows
+
     runup = load_campaign(EXAMPLES / "baldock2012_runup" / "campaign.toml")
     assert len(runup) == 11 * 2  # every laboratory row at two particle spacings
     overtopping = load_campaign(EXAMPLES / "baldock2012_overtopping" / "campaign.toml")
     assert len(overtopping) == 10
+    fine = [c for c in runup.cases if c.inputs["scene.resolution"] == 0.014]
+    for campaign_cases, kind in ((overtopping.cases, "overtopping"), (fine, "runup")):
+        for spec, case in zip(campaign_cases, build_cases(load_rows(kind), 0.014), strict=True):
+            assert {**spec.case, "case": {}} == {**case, "case": {}}, spec.name
     case = next(c.case for c in overtopping.cases if c.name.startswith("d0.26_H0.106"))
-    assert case["wall"][0]["points"][3] == pytest.approx([3.26781, 0.351])
-    assert case["measure"]["overtopping"]["x"] == pytest.approx(3.26781)
-    assert case["fluid"]["region"][0]["x"] == pytest.approx([-6.0, 2.4206])
+    assert case["measure"]["overtopping"]["x"] == pytest.approx((0.26 + 0.091) / 0.1074,
+                                                                rel=1e-5)
     overtop = engine()
     if overtop is not None:  # every shipped case must also pass the engine's validation
         for campaign in (load_campaign(TANK_CAMPAIGN), runup, overtopping):
             for spec in campaign.cases:
                 assert overtop.validate(spec.case) == spec.name
+
+
+def _scene_campaign(**extra):
+    data = {"campaign": {"name": "beach", "scene": "solitary_beach"},
+            "scene": {"depth": 0.26, "tan_beta": 0.1074, "resolution": 0.03},
+            "case": [{"scene.height": 0.06}, {"scene.height": 0.1, "scene.freeboard": 0.09}],
+            "naming": {"pattern": "H{scene.height}"}}
+    for key, value in extra.items():
+        data[key] = {**data.get(key, {}), **value} if isinstance(value, dict) else value
+    return Campaign.from_dict(data)
+
+
+def test_a_scene_campaign_builds_each_case_from_the_template():
+    """Each row's scene values are the template's arguments; the rows' other values, and the
+    derived ones, change the case the template built; derived scene values come first."""
+    from overtop.scenes import solitary_beach
+
+    campaign = _scene_campaign(
+        case=[{"scene.height": 0.06, "numerics.coefsound": 10.0, "var.Z_over_d": 0.2},
+              {"scene.height": 0.1, "var.Z_over_d": 0.35}],
+        derived={"scene.freeboard": "{var.Z_over_d} * {scene.depth}",
+                 "run.end_time": "{run.end_time} + 1"})
+    first, truncated = (spec.case for spec in campaign.cases)
+    assert first["numerics"]["coefsound"] == 10.0
+    assert first["numerics"]["boundary"] == "mdbc"  # the template's physics stay
+    assert "coefsound" not in truncated["numerics"]
+    ref = solitary_beach(depth=0.26, height=0.1, tan_beta=0.1074, resolution=0.03,
+                         freeboard=0.35 * 0.26)
+    assert truncated["measure"]["overtopping"] == ref["measure"]["overtopping"]
+    assert truncated["run"]["end_time"] == pytest.approx(ref["run"]["end_time"] + 1)
+    assert [spec.name for spec in campaign.cases] == ["H0.06", "H0.1"]
+
+
+@pytest.mark.parametrize(("extra", "message"), [
+    ({"campaign": {"name": "beach", "scene": "flume"}}, "campaign.scene: unknown template"),
+    ({"scene": {"slope": 0.1}}, "scene.slope: not an argument of the solitary_beach template"),
+    ({"campaign": {"name": "b", "scene": "solitary_beach", "base": "x.toml"}},
+     "campaign.scene: give either a base case"),
+    ({"case": [{"scene.heigth": 0.06}]}, "case.scene.heigth: not an argument"),
+    ({"case": [{"scene.height": 0.06}], "derived": {"run.end_time": "5", "scene.freeboard": "0.05"}},
+     "derived.scene.freeboard: set after the case was built"),
+])
+def test_a_bad_scene_campaign_is_named(extra, message):
+    with pytest.raises(CampaignError, match=re.escape(message)):
+        _scene_campaign(**extra)
+
+
+def test_a_row_the_template_refuses_is_a_failed_case():
+    """A row whose scene the template cannot build (H/d above the limit) fails alone, with the
+    template's reason; the others are built."""
+    campaign = _scene_campaign(case=[{"scene.height": 0.06}, {"scene.height": 0.25}])
+    good, bad = campaign.cases
+    assert good.error is None and good.case["wave"]["height"] == 0.06
+    assert bad.error is not None and bad.error.startswith("scene: height: H/d")
+
+

@@ -23,6 +23,12 @@ of an array (``fluid.region.0.level`` is ``level`` in the first ``[[fluid.region
 ``wall.0.points.2.1`` the y of the third point of the first wall). Paths under ``var.`` are
 campaign variables, not written into the case. The base stays an ordinary case file; nothing in it
 is a template.
+
+Instead of a base case, a campaign can build every case from a scene template
+(``campaign.scene = "solitary_beach"``, :func:`overtop.scenes.solitary_beach`): ``[scene]`` holds
+the template's arguments for every case, and paths under ``scene.`` set them per row
+(``scene.depth``, ``scene.freeboard``); the other paths then change the case the template built.
+Such a campaign runs the same scene and physics as ``overtop validation`` does.
 """
 
 from __future__ import annotations
@@ -51,9 +57,12 @@ DEFAULT_PATTERN = "{campaign}_{index:03d}"
 #: names, but not in the case (``var.Z`` = a crest freeboard the geometry is derived from).
 VARIABLE_PREFIX = "var."
 
+#: Key paths under this prefix are the arguments of the campaign's scene template.
+SCENE_PREFIX = "scene."
+
 _KNOWN = {
-    "": {"campaign", "base", "table", "case", "grid", "derived", "naming"},
-    "campaign": {"name", "base", "threads_per_case", "directory", "description"},
+    "": {"campaign", "base", "scene", "table", "case", "grid", "derived", "naming"},
+    "campaign": {"name", "base", "scene", "threads_per_case", "directory", "description"},
     "table": {"csv", "columns", "name"},
     "naming": {"pattern"},
 }
@@ -224,6 +233,45 @@ def _parse_scalar(text: str) -> Any:
     return {"true": True, "false": False}.get(text.strip().lower(), text)
 
 
+def _scene_template(data: Mapping[str, Any]) -> tuple[Any, dict[str, Any]] | None:
+    """The campaign's scene template and its arguments for every case, if it has one."""
+    meta = data["campaign"]
+    if "scene" not in meta:
+        if "scene" in data:
+            raise CampaignError("scene: the template's arguments need campaign.scene (the "
+                                "template's name)")
+        return None
+    if "base" in meta or "base" in data:
+        raise CampaignError("campaign.scene: give either a base case (campaign.base or [base]) "
+                            "or a scene template, not both")
+    from overtop import scenes
+
+    name = meta["scene"]
+    if name not in SCENES:
+        raise CampaignError(f"campaign.scene: unknown template {name!r} (known: "
+                            f"{', '.join(sorted(SCENES))})")
+    template = getattr(scenes, SCENES[name])
+    args = data.get("scene", {})
+    if not isinstance(args, Mapping):
+        raise CampaignError("scene: must be a table of the template's arguments")
+    for key in args:
+        _check_scene_argument(template, name, key, "scene")
+    return template, dict(args)
+
+
+#: Scene templates a campaign can build its cases from: name -> function of overtop.scenes.
+SCENES = {"solitary_beach": "solitary_beach"}
+
+
+def _check_scene_argument(template: Any, name: str, key: str, where: str) -> None:
+    import inspect
+
+    allowed = [p for p in inspect.signature(template).parameters if p != "name"]
+    if key not in allowed:
+        raise CampaignError(f"{where}.{key}: not an argument of the {name} template "
+                            f"(allowed: {', '.join(allowed)})")
+
+
 def _load_base(data: Mapping[str, Any], base_dir: Path) -> dict[str, Any]:
     meta = data["campaign"]
     if ("base" in meta) == ("base" in data):
@@ -338,7 +386,8 @@ def _expand(data: Mapping[str, Any], base_dir: Path, source: Path | None) -> Cam
     threads = meta.get("threads_per_case", 1)
     if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
         raise CampaignError(f"campaign.threads_per_case: must be an integer >= 1, got {threads!r}")
-    base = _load_base(data, base_dir)
+    scene = _scene_template(data)
+    base = {} if scene else _load_base(data, base_dir)
 
     rows = []
     if "table" in data:
@@ -380,14 +429,29 @@ def _expand(data: Mapping[str, Any], base_dir: Path, source: Path | None) -> Cam
     points = list(itertools.product(*grid.values())) if grid else [()]
     for (row_index, (row_name, row)), point in itertools.product(enumerate(rows), points):
         index = len(cases)
-        case = copy.deepcopy(base)
-        scope = {"case": case, "var": {}}
+        scope: dict[str, Any] = {"case": copy.deepcopy(base), "var": {}}
+        if scene:
+            # the case is built from the template when it is first needed: after the rows' and
+            # grid's scene values, before the first value of the case itself
+            scope.update(case=None, scene=copy.deepcopy(scene[1]), template=scene[0],
+                         template_name=data["campaign"]["scene"], pending=[])
         inputs: dict[str, Any] = {}
         error = None
         for key, value in itertools.chain(row.items(), zip(grid, point, strict=True)):
-            _set(scope, key, value, "grid" if key in grid else "case")
+            where = "grid" if key in grid else "case"
+            if scene and not key.startswith((VARIABLE_PREFIX, SCENE_PREFIX)):
+                scope["pending"].append((key, value, where))  # a value of the built case
+            else:
+                _set(scope, key, value, where)
             inputs[key] = value
         for key, expression in derived.items():
+            if scene and scope["case"] is None and any(
+                    not path.startswith((VARIABLE_PREFIX, SCENE_PREFIX))
+                    for path in (key, *expression.references)):
+                error = error or _build_scene(scope)  # this value needs the built case
+            if scene and scope["case"] == {}:  # the scene could not be built: no case values
+                inputs[key] = math.nan
+                continue
             try:
                 value = expression.evaluate(functools.partial(_get, scope, where=f"derived.{key}"))
             except ExpressionValueError as exc:
@@ -395,6 +459,9 @@ def _expand(data: Mapping[str, Any], base_dir: Path, source: Path | None) -> Cam
                 value = math.nan
             _set(scope, key, value, "derived")
             inputs[key] = value
+        if scene and scope["case"] is None:
+            error = error or _build_scene(scope)
+        case = scope["case"]
         special = {"index": index, "campaign": name, "row": row_name or row_index}
         try:
             case_name = _format_name(fields, special, scope)
@@ -427,19 +494,53 @@ def _expand(data: Mapping[str, Any], base_dir: Path, source: Path | None) -> Cam
     )
 
 
-def _lookup(scope: Mapping[str, Any], key: str) -> Any:
-    """A value of the case being built, or of a campaign variable (``var.<name>``)."""
+def _build_scene(scope: dict[str, Any]) -> str | None:
+    """Builds the case from the scene template; the template's reason if it refuses the
+    arguments (the case is then recorded as failed, with no case values)."""
+    try:
+        _built(scope)
+    except ValueError as exc:
+        scope["case"] = {}
+        return f"scene: {exc}"
+    return None
+
+
+def _built(scope: dict[str, Any]) -> dict[str, Any]:
+    """The case being built; with a scene template, built from the scene's arguments the first
+    time it is needed, with the rows' and grid's values of the case applied to it then."""
+    if scope["case"] is None:
+        scope["case"] = scope["template"](**scope["scene"])
+        for key, value, where in scope.pop("pending"):
+            _set(scope, key, value, where)
+    return scope["case"]
+
+
+def _lookup(scope: dict[str, Any], key: str) -> Any:
+    """A value of the case being built, of a campaign variable (``var.<name>``) or of a scene
+    template's argument (``scene.<name>``)."""
     if key.startswith(VARIABLE_PREFIX):
         return get_path(scope["var"], key[len(VARIABLE_PREFIX) :])
+    if key.startswith(SCENE_PREFIX) and "scene" in scope:
+        return get_path(scope["scene"], key[len(SCENE_PREFIX) :])
+    if scope["case"] is None:  # a scene's case, not built yet
+        return get_path(_built(scope), key)
     return get_path(scope["case"], key)
 
 
-def _set(scope: Mapping[str, Any], key: str, value: Any, where: str) -> None:
+def _set(scope: dict[str, Any], key: str, value: Any, where: str) -> None:
     try:
         if key.startswith(VARIABLE_PREFIX):
             set_path(scope["var"], key[len(VARIABLE_PREFIX) :], value)
+        elif key.startswith(SCENE_PREFIX) and "scene" in scope:
+            arg = key[len(SCENE_PREFIX) :]
+            _check_scene_argument(scope["template"], scope["template_name"], arg,
+                                  f"{where}.scene")
+            if scope["case"] is not None:
+                raise CampaignError(f"{where}.{key}: set after the case was built from the "
+                                    "scene; derive the scene's values before the case's")
+            scope["scene"][arg] = value
         else:
-            set_path(scope["case"], key, value)
+            set_path(_built(scope) if "scene" in scope else scope["case"], key, value)
     except KeyError as exc:
         raise CampaignError(f"{where}.{key}: {exc.args[0]}") from None
 
