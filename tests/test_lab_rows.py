@@ -158,3 +158,37 @@ def test_a_wider_crest_lets_less_water_over(tmp_path: Path) -> None:
         volumes.append(run.overtopping_volume)
     edge, wide = volumes
     assert 0.5 * edge < wide < edge
+
+
+def test_a_front_at_the_end_of_the_slope_fails_the_row(tmp_path: Path,
+                                                       monkeypatch: pytest.MonkeyPatch) -> None:
+    """A run-up row whose front reached the end of the template's slope has no value (its R is
+    only a lower bound): the record says why, and keeps what was measured."""
+    import numpy as np
+    from overtop.validation.baldock2012 import Row, _run_one
+
+    row = Row("runup", 0.2, 0.06, None, 0.5, math.nan, 0.2)
+    (case,) = build_cases([row], 0.03)
+    top = case["measure"]["runup"]["slope"][-1][1] - row.d
+
+    class FakeRun:
+        status = "complete"
+        attrs = {"n_particles": 100}
+        overtopping_volume = 0.0
+        retired: dict = {}
+
+        def __init__(self, runup: float) -> None:
+            n = 5
+            self.series = {"gauge_eta": np.full((n, 3), 0.06), "runup": np.linspace(0, runup, n),
+                           "runup_highest_particle": np.full(n, runup),
+                           "runup_strict": np.full(n, runup), "runup_film_tip": np.full(n, runup)}
+
+    for runup, ok in ((0.5 * top, True), (top, False)):
+        monkeypatch.setattr(overtop, "simulate", lambda *a, r=runup, **k: FakeRun(r))
+        (tmp_path / str(ok)).mkdir()
+        record = _run_one((row, case, str(tmp_path / str(ok)), False))
+        assert ("error_pct" in record) is ok
+        assert record["R_over_d"] == pytest.approx(runup / row.d)
+        if not ok:
+            assert record["status"].startswith("failed: the run-up front reached the end of "
+                                               "the slope")

@@ -642,7 +642,8 @@ def test_a_scene_campaign_builds_each_case_from_the_template():
     ({"campaign": {"name": "b", "scene": "solitary_beach", "base": "x.toml"}},
      "campaign.scene: give either a base case"),
     ({"case": [{"scene.heigth": 0.06}]}, "case.scene.heigth: not an argument"),
-    ({"case": [{"scene.height": 0.06}], "derived": {"run.end_time": "5", "scene.freeboard": "0.05"}},
+    ({"case": [{"scene.height": 0.06}],
+      "derived": {"run.end_time": "5", "scene.freeboard": "0.05"}},
      "derived.scene.freeboard: set after the case was built"),
 ])
 def test_a_bad_scene_campaign_is_named(extra, message):

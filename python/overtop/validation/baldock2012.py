@@ -308,6 +308,14 @@ def _run_one(args: tuple[Row, dict[str, Any], str, bool]) -> dict[str, Any]:
             V_L_per_m=run.overtopping_volume,
             leaked_L_per_m=_leaked(run, case),
         )
+        if row.kind == "runup":
+            # a front at the slope's end has run off it: its R is only a lower bound
+            top = case["measure"]["runup"]["slope"][-1][1] - row.d  # m above still water
+            if record["R_over_d"] * row.d >= top - case["resolution"]["dp"]:
+                raise SimulationError(
+                    f"the run-up front reached the end of the slope ({top:.3f} m above still "
+                    f"water), so R/d = {record['R_over_d']:.3f} is only a lower bound: the "
+                    "template sized the slope for a lower run-up (1.3 times its estimate)")
         sph = record["R_over_d"] if row.kind == "runup" else record["V_L_per_m"]
         record["sph"] = sph
         record["error_pct"] = _error_pct(sph, row.lab)
