@@ -44,6 +44,9 @@ def test_a_crest_of_some_width_ends_at_its_landward_edge() -> None:
         solitary_beach(depth=d, height=H, tan_beta=tb, freeboard=Z, crest_width=-0.1)
     with pytest.raises(ValueError, match="crest_width: a crest needs a freeboard"):
         solitary_beach(depth=d, height=H, tan_beta=tb, crest_width=0.1)
+    for z in (0.0, -0.02, math.nan):  # a crest at or under still water would spill it
+        with pytest.raises(ValueError, match=r"freeboard: the crest must lie above still water"):
+            solitary_beach(depth=d, height=H, tan_beta=tb, freeboard=z)
 
 
 @pytest.mark.parametrize("tan_beta", [0.05, 0.1074, 0.2, 0.5])

@@ -102,8 +102,11 @@ def solitary_geometry(
         raise ValueError(f"height: H/d = {height / depth:.3f} is above the limiting 0.78")
     if not 0 < tan_beta < 10:
         raise ValueError(f"tan_beta: must be in (0, 10), got {tan_beta!r}")
-    if freeboard is not None and not freeboard > -depth:
-        raise ValueError(f"freeboard: the crest must lie above the bed, got Z = {freeboard!r} m")
+    if freeboard is not None and not (math.isfinite(freeboard) and freeboard > 0):
+        # a crest at or below still water would spill the still water into the tank behind it
+        # before any wave came: that is a weir's steady flow, not a wave's overtopping
+        raise ValueError(f"freeboard: the crest must lie above still water (Z > 0 m), got Z = "
+                         f"{freeboard!r} m")
     wave = solitary_wave(height, depth, G, theory)
     c = wave.c
     half = wave.half_length(0.02)
