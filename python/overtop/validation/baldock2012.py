@@ -210,9 +210,10 @@ def write_case_files(
             z = f", Z = {r.Z:g} m" if r.Z is not None else ""
             b = f", crest width {r.crest_width:g} m" if r.crest_width > 0.0 else ""
             unit = "R/d" if kind == "runup" else "V, L/m"
+            slope = "" if str(source) == STUDY else f", tan beta = {r.tan_beta:g}"
             lines = [
-                f"{study}, {kind} row: d = {r.d:g} m, H = {r.H:g} m at the toe, tan beta = "
-                f"{r.tan_beta:g}{z}{b}; laboratory {r.lab:g} ({unit}).",
+                f"{study}, {kind} row: d = {r.d:g} m, H = {r.H:g} m at the toe{slope}{z}{b}; "
+                f"laboratory {r.lab:g} ({unit}).",
                 "Generated from the template (overtop.scenes.solitary_beach) by",
                 f"  overtop validation {source} --write-cases DIR --resolution {resolution}",
             ]
