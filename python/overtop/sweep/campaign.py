@@ -249,8 +249,8 @@ def _scene_template(data: Mapping[str, Any]) -> tuple[Any, dict[str, Any]] | Non
     name = meta["scene"]
     if name not in SCENES:
         raise CampaignError(f"campaign.scene: unknown template {name!r} (known: "
-                            f"{', '.join(sorted(SCENES))})")
-    template = getattr(scenes, SCENES[name])
+                            f"{', '.join(SCENES)})")
+    template = getattr(scenes, name)
     args = data.get("scene", {})
     if not isinstance(args, Mapping):
         raise CampaignError("scene: must be a table of the template's arguments")
@@ -259,8 +259,8 @@ def _scene_template(data: Mapping[str, Any]) -> tuple[Any, dict[str, Any]] | Non
     return template, dict(args)
 
 
-#: Scene templates a campaign can build its cases from: name -> function of overtop.scenes.
-SCENES = {"solitary_beach": "solitary_beach"}
+#: Scene templates a campaign can build its cases from: functions of overtop.scenes.
+SCENES = ("solitary_beach",)
 
 
 def _check_scene_argument(template: Any, name: str, key: str, where: str) -> None:
@@ -499,6 +499,8 @@ def _build_scene(scope: dict[str, Any]) -> str | None:
     arguments (the case is then recorded as failed, with no case values)."""
     try:
         _built(scope)
+    except CampaignError:  # a value of the campaign file, not the template, is wrong
+        raise
     except ValueError as exc:
         scope["case"] = {}
         return f"scene: {exc}"
