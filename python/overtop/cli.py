@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from collections.abc import Sequence
 from typing import Any
@@ -125,10 +126,10 @@ def _cmd_validation(args: argparse.Namespace) -> int:
     if source != STUDY:
         # a row file: check it (every kind asked for) before anything runs
         try:
-            found = {kind: len(load_rows(kind, source)) for kind in kinds}
+            found = [load_rows(kind, source) for kind in kinds]  # every kind is checked
         except ValueError as e:
             raise SystemExit(f"overtop validation: {e}") from None
-        if not any(found.values()):
+        if not any(found):
             raise SystemExit(f"overtop validation: {source}: no {' or '.join(kinds)} rows (a "
                              "run-up row file has the column R_over_d, an overtopping one "
                              "V_L_per_m and Z_m)")
@@ -163,8 +164,7 @@ def _cmd_validation(args: argparse.Namespace) -> int:
             reference = (f" ({'earlier SPH' if source == STUDY else 'reference'}: "
                          f"{s['earlier_mean_abs_error_pct']:.1f} %, "
                          f"{s['earlier_max_abs_error_pct']:.1f} %)"
-                         if s["earlier_mean_abs_error_pct"] == s["earlier_mean_abs_error_pct"]
-                         else "")
+                         if math.isfinite(s["earlier_mean_abs_error_pct"]) else "")
             print(f"{kind}: mean |error| {s['mean_abs_error_pct']:.1f} %, max "
                   f"{s['max_abs_error_pct']:.1f} %, bias {s['bias_pct']:+.1f} %{reference}; "
                   f"median {s['median_wall_time_s']:.0f} s per case"

@@ -233,7 +233,23 @@ def _parse_scalar(text: str) -> Any:
     return {"true": True, "false": False}.get(text.strip().lower(), text)
 
 
-def _scene_template(data: Mapping[str, Any]) -> tuple[Any, dict[str, Any]] | None:
+@dataclass(frozen=True)
+class _Scene:
+    """A campaign's scene template: its name, the function, the arguments it takes (all but
+    ``name``, which the campaign's naming sets) and those given for every case."""
+
+    name: str
+    template: Any
+    allowed: tuple[str, ...]
+    args: dict[str, Any]
+
+    def check(self, key: str, where: str) -> None:
+        if key not in self.allowed:
+            raise CampaignError(f"{where}.{key}: not an argument of the {self.name} template "
+                                f"(allowed: {', '.join(self.allowed)})")
+
+
+def _scene_template(data: Mapping[str, Any]) -> _Scene | None:
     """The campaign's scene template and its arguments for every case, if it has one."""
     meta = data["campaign"]
     if "scene" not in meta:
@@ -250,26 +266,22 @@ def _scene_template(data: Mapping[str, Any]) -> tuple[Any, dict[str, Any]] | Non
     if name not in SCENES:
         raise CampaignError(f"campaign.scene: unknown template {name!r} (known: "
                             f"{', '.join(SCENES)})")
+    import inspect
+
     template = getattr(scenes, name)
     args = data.get("scene", {})
     if not isinstance(args, Mapping):
         raise CampaignError("scene: must be a table of the template's arguments")
+    allowed = tuple(p for p in inspect.signature(template).parameters if p != "name")
+    scene = _Scene(name, template, allowed, dict(args))
     for key in args:
-        _check_scene_argument(template, name, key, "scene")
-    return template, dict(args)
+        scene.check(key, "scene")
+    return scene
 
 
 #: Scene templates a campaign can build its cases from: functions of overtop.scenes.
 SCENES = ("solitary_beach",)
 
-
-def _check_scene_argument(template: Any, name: str, key: str, where: str) -> None:
-    import inspect
-
-    allowed = [p for p in inspect.signature(template).parameters if p != "name"]
-    if key not in allowed:
-        raise CampaignError(f"{where}.{key}: not an argument of the {name} template "
-                            f"(allowed: {', '.join(allowed)})")
 
 
 def _load_base(data: Mapping[str, Any], base_dir: Path) -> dict[str, Any]:
@@ -433,8 +445,8 @@ def _expand(data: Mapping[str, Any], base_dir: Path, source: Path | None) -> Cam
         if scene:
             # the case is built from the template when it is first needed: after the rows' and
             # grid's scene values, before the first value of the case itself
-            scope.update(case=None, scene=copy.deepcopy(scene[1]), template=scene[0],
-                         template_name=data["campaign"]["scene"], pending=[])
+            scope.update(case=None, scene=copy.deepcopy(scene.args), template=scene,
+                         pending=[])
         inputs: dict[str, Any] = {}
         error = None
         for key, value in itertools.chain(row.items(), zip(grid, point, strict=True)):
@@ -511,7 +523,7 @@ def _built(scope: dict[str, Any]) -> dict[str, Any]:
     """The case being built; with a scene template, built from the scene's arguments the first
     time it is needed, with the rows' and grid's values of the case applied to it then."""
     if scope["case"] is None:
-        scope["case"] = scope["template"](**scope["scene"])
+        scope["case"] = scope["template"].template(**scope["scene"])
         for key, value, where in scope.pop("pending"):
             _set(scope, key, value, where)
     return scope["case"]
@@ -535,8 +547,7 @@ def _set(scope: dict[str, Any], key: str, value: Any, where: str) -> None:
             set_path(scope["var"], key[len(VARIABLE_PREFIX) :], value)
         elif key.startswith(SCENE_PREFIX) and "scene" in scope:
             arg = key[len(SCENE_PREFIX) :]
-            _check_scene_argument(scope["template"], scope["template_name"], arg,
-                                  f"{where}.scene")
+            scope["template"].check(arg, f"{where}.scene")
             if scope["case"] is not None:
                 raise CampaignError(f"{where}.{key}: set after the case was built from the "
                                     "scene; derive the scene's values before the case's")

@@ -128,24 +128,26 @@ def _rows(kind: str, records: list[dict[str, str]], name: str,
         raise ValueError(f"rows: {name} has no column {missing[0]!r} (columns: "
                          f"{', '.join(header)}; {kind} rows need {', '.join(needed)})")
     reference = next((c for c in REFERENCE_COLUMNS[kind] if c in header), None)
-    rows = []
-    for number, r in enumerate(records, start=1):
-        def value(column: str, default: float | None = None, *, r: dict[str, str] = r,
-                  number: int = number) -> float:
-            cell = (r.get(column) or "").strip()
-            if not cell and default is not None:
-                return default
-            try:
-                return float(cell)
-            except ValueError:
-                raise ValueError(f"rows: {name} row {number}: {column} = {cell!r} is not a "
-                                 "number") from None
-        rows.append(Row(kind, value("d_m"), value("H_m"),
-                        value("Z_m") if kind == "overtopping" else None, value(lab),
-                        value(reference, math.nan) if reference else math.nan,
-                        tan_beta if tan_beta is not None else value("tan_beta"),
-                        value("crest_width_m", 0.0) if kind == "overtopping" else 0.0))
-    return rows
+
+    def value(r: dict[str, str], number: int, column: str | None,
+              default: float | None = None) -> float:
+        """The cell as a number; an empty (or absent) optional cell is its default."""
+        cell = (r.get(column) or "").strip() if column else ""
+        if not cell and default is not None:
+            return default
+        try:
+            return float(cell)
+        except ValueError:
+            raise ValueError(f"rows: {name} row {number}: {column} = {cell!r} is not a "
+                             "number") from None
+
+    overtopping = kind == "overtopping"
+    return [Row(kind, value(r, n, "d_m"), value(r, n, "H_m"),
+                value(r, n, "Z_m") if overtopping else None, value(r, n, lab),
+                value(r, n, reference, math.nan),
+                tan_beta if tan_beta is not None else value(r, n, "tan_beta"),
+                value(r, n, "crest_width_m", 0.0) if overtopping else 0.0)
+            for n, r in enumerate(records, start=1)]
 
 
 def find_row(kind: str, depth: float, height: float,
@@ -201,8 +203,8 @@ def write_case_files(
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     paths = []
-    study = ("Baldock, Peiris & Hogg (2012)" if str(source) == STUDY
-             else f"{Path(source).name}")
+    builtin = str(source) == STUDY
+    study = "Baldock, Peiris & Hogg (2012)" if builtin else Path(source).name
     for kind in kinds:
         rows = load_rows(kind, source)
         cases = build_cases(rows, resolution, numerics, theory=theory)
@@ -210,7 +212,7 @@ def write_case_files(
             z = f", Z = {r.Z:g} m" if r.Z is not None else ""
             b = f", crest width {r.crest_width:g} m" if r.crest_width > 0.0 else ""
             unit = "R/d" if kind == "runup" else "V, L/m"
-            slope = "" if str(source) == STUDY else f", tan beta = {r.tan_beta:g}"
+            slope = "" if builtin else f", tan beta = {r.tan_beta:g}"
             lines = [
                 f"{study}, {kind} row: d = {r.d:g} m, H = {r.H:g} m at the toe{slope}{z}{b}; "
                 f"laboratory {r.lab:g} ({unit}).",
@@ -221,7 +223,7 @@ def write_case_files(
                 lines.append(f"  with numerics {json.dumps(numerics)}")
             if theory:
                 lines.append(f"  with --wave-theory {theory}")
-            if str(source) == STUDY:
+            if builtin:
                 lines.append("Edit the template, not this file: tests/test_scenes.py checks "
                              "that they agree.")
             header = "".join(f"# {line}\n" for line in lines)
