@@ -46,36 +46,46 @@ void GhostNodes::apply_with(const GhostNodes& g, Particles& P, const CellList& c
   const auto rho0 = static_cast<float>(g.rho0_);
   const double support2 = static_cast<double>(kernel.support2);
   const std::size_t n = P.size();
-#pragma omp parallel for schedule(dynamic, 64)
-  for (std::size_t b = 0; b < n; ++b) {
-    if (P.is_fluid(b)) continue;
-    const auto k = static_cast<std::size_t>(P.id[b] - g.first_id_);
-    const double ox = g.offset_x_[k], oy = g.offset_y_[k];
-    const double xg = P.x[b] + ox, yg = P.y[b] + oy;
-    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
-    auto add = [&](std::size_t j) {
-      if (!P.is_fluid(j)) return;
-      const double dx = P.x[j] - xg, dy = P.y[j] - yg, r2 = dx * dx + dy * dy;
-      if (r2 >= support2) return;
-      const double r = std::sqrt(r2);
-      const double W = kernel.W(static_cast<float>(r));
-      const double F = kernel.F(static_cast<float>(r));
-      const double V = m / P.rho[j];
-      const Eigen::Vector3d row(W, -dx * F, -dy * F);  // W and grad_g W = (x_g - x_j) F
-      const Eigen::Vector3d col(1.0, dx, dy);
-      A.noalias() += V * row * col.transpose();
-      rhs += m * row;
-    };
-    for_each_candidate(nodes, cells, b, xg, yg, reach, add);
-    float rho_b = rho0;
-    if (std::fabs(A.determinant()) >= kDeterminantLimit) {
-      const Eigen::Vector3d s = A.partialPivLu().solve(rhs);  // rho_g, d rho/dx, d rho/dy
-      rho_b = static_cast<float>(s(0) - ox * s(1) - oy * s(2));
-    } else if (A(0, 0) > 0.0) {
-      rho_b = static_cast<float>(rhs(0) / A(0, 0));
+  const float* rho = P.rho.data();
+#pragma omp parallel
+  {
+    NodeSupport near;             // the fluid within the support of the node
+    std::vector<double> W, F, V;  // W (1/m^2), F (1/m^4) and m / rho (m^2) of each
+#pragma omp for schedule(dynamic, 64)
+    for (std::size_t b = 0; b < n; ++b) {
+      if (P.is_fluid(b)) continue;
+      const auto k = static_cast<std::size_t>(P.id[b] - g.first_id_);
+      const double ox = g.offset_x_[k], oy = g.offset_y_[k];
+      const double xg = P.x[b] + ox, yg = P.y[b] + oy;
+      near.gather(P, nodes, cells, b, xg, yg, reach, support2);
+      const std::size_t count = near.size;
+      if (W.size() < count) W.resize(count), F.resize(count), V.resize(count);
+      const std::uint32_t* j = near.j.data();
+      const double* r2 = near.r2.data();
+      double *w = W.data(), *f = F.data(), *v = V.data();
+#pragma omp simd
+      for (std::size_t t = 0; t < count; ++t) {
+        const auto r = static_cast<float>(std::sqrt(r2[t]));
+        w[t] = kernel.W(r), f[t] = kernel.F(r), v[t] = m / rho[j[t]];
+      }
+      Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+      for (std::size_t t = 0; t < count; ++t) {
+        const double dx = near.dx[t], dy = near.dy[t];
+        const Eigen::Vector3d row(w[t], -dx * f[t], -dy * f[t]);  // W and grad_g W = (x_g - x_j) F
+        const Eigen::Vector3d col(1.0, dx, dy);
+        A.noalias() += v[t] * row * col.transpose();
+        rhs += m * row;
+      }
+      float rho_b = rho0;
+      if (std::fabs(A.determinant()) >= kDeterminantLimit) {
+        const Eigen::Vector3d s = A.partialPivLu().solve(rhs);  // rho_g, d rho/dx, d rho/dy
+        rho_b = static_cast<float>(s(0) - ox * s(1) - oy * s(2));
+      } else if (A(0, 0) > 0.0) {
+        rho_b = static_cast<float>(rhs(0) / A(0, 0));
+      }
+      P.rho[b] = std::max(rho_b, rho0);
     }
-    P.rho[b] = std::max(rho_b, rho0);
   }
 }
 

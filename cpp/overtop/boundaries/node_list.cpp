@@ -84,4 +84,45 @@ bool NodeList::update(const Particles& P, const CellList& cells) {
   return 2.0 * std::sqrt(moved2) + rounding_ < skin_;
 }
 
+void NodeSupport::gather(const Particles& P, const NodeList* nodes, const CellList& cells,
+                         std::size_t b, double xg, double yg, int reach, double support2) {
+  // The candidates: the node's list (fluid only), or the fluid of the cells around the node.
+  const std::uint32_t* c = nullptr;
+  std::size_t count = 0;
+  if (nodes) {
+    c = nodes->begin(b);
+    count = static_cast<std::size_t>(nodes->end(b) - c);
+    j.resize(std::max(j.size(), count));
+  } else {
+    j.clear();
+    cells.for_each_range(xg, yg, reach, [&](std::size_t first, std::size_t last) {
+      for (std::size_t i = first; i < last; ++i)
+        if (P.is_fluid(i)) j.push_back(static_cast<std::uint32_t>(i));
+    });
+    c = j.data();
+    count = j.size();
+  }
+  if (dx.size() < count) dx.resize(count), dy.resize(count), r2.resize(count);
+  const double* x = P.x.data();
+  const double* y = P.y.data();
+  double* ddx = dx.data();
+  double* ddy = dy.data();
+  double* dr2 = r2.data();
+#pragma omp simd
+  for (std::size_t t = 0; t < count; ++t) {
+    const double sx = x[c[t]] - xg, sy = y[c[t]] - yg;
+    ddx[t] = sx, ddy[t] = sy, dr2[t] = sx * sx + sy * sy;
+  }
+  // In place: entry k <= t is written after entry t is read.
+  std::uint32_t* out = j.data();
+  std::size_t k = 0;
+  for (std::size_t t = 0; t < count; ++t) {
+    const std::uint32_t index = c[t];
+    const double sx = ddx[t], sy = ddy[t], s2 = dr2[t];
+    out[k] = index, ddx[k] = sx, ddy[k] = sy, dr2[k] = s2;
+    k += s2 < support2 ? 1 : 0;
+  }
+  size = k;
+}
+
 }  // namespace overtop::boundaries

@@ -57,20 +57,24 @@ class NodeList {
   bool built_ = false;
 };
 
-/// Calls f(j) for the candidates near the node of wall particle b (at xg, yg): those `nodes`
-/// lists when given (and covering: NodeList::update), else every particle of the `reach` cells
-/// around the node. Both visit the fluid within the support in the same order.
-template <class F>
-void for_each_candidate(const NodeList* nodes, const CellList& cells, std::size_t b, double xg,
-                        double yg, int reach, F&& f) {
-  if (nodes) {
-    for (const std::uint32_t* j = nodes->begin(b); j != nodes->end(b); ++j) f(std::size_t{*j});
-    return;
-  }
-  cells.for_each_range(xg, yg, reach, [&f](std::size_t first, std::size_t last) {
-    for (std::size_t j = first; j < last; ++j) f(j);
-  });
-}
+/// The fluid within the kernel support of one node: for each such particle j (in ascending
+/// index, the order of a scan of the cells) its index and x_j - x_g, y_j - y_g (m) and r^2
+/// (m^2). The wall models sum over it; one per thread, reused from node to node.
+///
+/// `gather` takes the candidates that `nodes` lists for the node (when given and covering:
+/// NodeList::update), else every fluid particle of the `reach` cells around it. It computes the
+/// separations of all of them in one vectorised pass and keeps those inside the support by a
+/// compaction without branches: the same particles, in the same order, with the same values as
+/// a test per candidate, so the wall models' sums are the same to the bit, without a branch
+/// mispredicted on about every third candidate (a node's candidates reach the cells' side,
+/// beyond the support).
+struct NodeSupport {
+  std::vector<std::uint32_t> j;
+  std::vector<double> dx, dy, r2;
+  std::size_t size = 0;
 
+  void gather(const Particles& P, const NodeList* nodes, const CellList& cells, std::size_t b,
+              double xg, double yg, int reach, double support2);
+};
 }  // namespace boundaries
 }  // namespace overtop

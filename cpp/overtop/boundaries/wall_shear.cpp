@@ -79,8 +79,8 @@ void WallShear::apply_with(WallShear& s, Particles& P, const CellList& cells, in
     const auto me = static_cast<std::uint32_t>(omp_get_thread_num());
     Scratch& sc = s.scratch_[me];
     std::vector<Push>& out = sc.pushes;
-    std::vector<std::uint32_t>& near = sc.near;
-    std::vector<float>& weight = sc.weight;
+    NodeSupport& near = sc.near;
+    std::vector<double>& w = sc.w;
 #pragma omp for schedule(dynamic, 1)
     for (std::size_t c = 0; c < chunks; ++c) {
       const auto begin = static_cast<std::uint32_t>(out.size());
@@ -92,19 +92,20 @@ void WallShear::apply_with(WallShear& s, Particles& P, const CellList& cells, in
         if (ox == 0.0 && oy == 0.0) continue;  // not in the first layer
         const double dist = std::hypot(ox, oy), nx = ox / dist, ny = oy / dist;
         const double xg = P.x[b] + ox, yg = P.y[b] + oy;
-        near.clear(), weight.clear();
+        near.gather(P, nodes, cells, b, xg, yg, reach, support2);
+        const std::size_t count = near.size;
+        if (w.size() < count) w.resize(count);
+        const std::uint32_t* j = near.j.data();
+        const double* r2 = near.r2.data();
+        double* wj = w.data();
+#pragma omp simd
+        for (std::size_t t = 0; t < count; ++t)  // W V_j, m^2 per m^2
+          wj[t] = kernel.W(static_cast<float>(std::sqrt(r2[t]))) * mass / P.rho[j[t]];
         double sw = 0.0, su = 0.0, sv = 0.0, nearest2 = support2;
-        auto add = [&](std::size_t j) {
-          if (!P.is_fluid(j)) return;
-          const double dx = P.x[j] - xg, dy = P.y[j] - yg, r2 = dx * dx + dy * dy;
-          if (r2 >= support2) return;
-          nearest2 = std::min(nearest2, r2);
-          const double w = kernel.W(static_cast<float>(std::sqrt(r2))) * mass / P.rho[j];
-          near.push_back(static_cast<std::uint32_t>(j));
-          weight.push_back(static_cast<float>(w));
-          sw += w, su += w * P.u[j], sv += w * P.v[j];
-        };
-        for_each_candidate(nodes, cells, b, xg, yg, reach, add);
+        for (std::size_t t = 0; t < count; ++t) {
+          nearest2 = std::min(nearest2, r2[t]);
+          sw += wj[t], su += wj[t] * P.u[j[t]], sv += wj[t] * P.v[j[t]];
+        }
         // Only a wetted wall: fluid within a spacing of the node (y = dp/2 in front of the wall),
         // so that a film one particle thick drags on the bed under it, and the tip of a film on
         // about the length it covers.
@@ -117,9 +118,10 @@ void WallShear::apply_with(WallShear& s, Particles& P, const CellList& cells, in
         // Force per unit width tau ds against the slip (ds = dp along the wall), shared by weight.
         const double force = s.rho0_ * us * us * s.dp_;
         const double fx = -force * tx / ut, fy = -force * ty / ut;
-        for (std::size_t t = 0; t < near.size(); ++t) {
-          const double share = weight[t] / sw / mass;  // 1/kg per metre of width
-          out.push_back({near[t], static_cast<float>(fx * share), static_cast<float>(fy * share)});
+        for (std::size_t t = 0; t < count; ++t) {
+          // 1/kg per metre of width, from the weight rounded to float
+          const double share = static_cast<float>(wj[t]) / sw / mass;
+          out.push_back({j[t], static_cast<float>(fx * share), static_cast<float>(fy * share)});
         }
       }
       s.chunk_pushes_[c] = {me, begin, static_cast<std::uint32_t>(out.size())};

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "boundaries/node_list.hpp"
 #include "case/case.hpp"
 
 namespace overtop {
@@ -13,8 +14,6 @@ class CellList;
 struct Particles;
 
 namespace boundaries {
-
-class NodeList;
 
 /// Wall shear stress from the law of the wall (Launder & Spalding 1974, Comput. Methods Appl.
 /// Mech. Eng. 3, 269-289), for walls whose boundary layer the particles cannot resolve (a swash
@@ -65,11 +64,11 @@ class WallShear {
     float ax, ay;
   };
   /// Per thread, kept between steps: the accelerations of its wall block, and the fluid
-  /// particles near one ghost node with their kernel weights.
+  /// particles near one ghost node with their kernel weights W V_j.
   struct Scratch {
     std::vector<Push> pushes;
-    std::vector<std::uint32_t> near;
-    std::vector<float> weight;  // W V of each, rounded to float
+    NodeSupport near;
+    std::vector<double> w;
   };
   std::vector<Scratch> scratch_;
   /// Per chunk of kChunk particle indices, in this evaluation: the thread that took it and its
