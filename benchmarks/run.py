@@ -152,7 +152,7 @@ PHASES = [
                                            r"NeighbourList|gather_into|build_list|wants_binning"),
     ("interactions", r"pair_loop|sps_pass|Interaction::"),
     ("wall models (mDBC ghost nodes, log-law shear)", r"GhostNodes|WallShear|NodeList|"
-                                                      r"for_each_candidate"),
+                                                      r"NodeSupport|Eigen::"),
     ("equation of state", r"equation_of_state|powf|__ieee754_pow|TaitEOS"),
     ("integration", r"Symplectic|Verlet|update_density|save_start|time_step|Integrator"),
     ("measures and checks", r"measures::|record_series|retire_and_check|crossing_volume|"
