@@ -139,3 +139,48 @@ TEST_CASE("mDBC ghost nodes: Shepard under a film, rho0 with no fluid, never bel
     for (std::size_t i = 0; i < b.P.size(); ++i) CHECK(b.P.rho[i] == doctest::Approx(kRho0));
   }
 }
+
+TEST_CASE("NodeSupport keeps the fluid within the support of a node, in index order") {
+  // The jittered bed: for every wall particle's node, from the node list and from the cells,
+  // the same particles as a brute-force test of every particle, with the same separations.
+  auto rho = [](double) { return kRho0; };
+  Bed b = make_bed(8, 3, rho);
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<double> jitter(-0.3 * kDp, 0.3 * kDp);
+  for (std::size_t i = 0; i < b.P.size(); ++i)
+    if (b.P.is_fluid(i)) b.P.x[i] += jitter(gen), b.P.y[i] += jitter(gen);
+  const auto order = b.cells->bin(b.P.x, b.P.y);
+  b.P.permute(std::vector<std::size_t>(order.begin(), order.end()));
+  boundaries::NodeList nodes(KernelType::WendlandC2, kH, b.first_wall, b.gx, b.gy,
+                             std::numeric_limits<double>::infinity());
+  REQUIRE(nodes.update(b.P, *b.cells));
+  const double support2 = 4.0 * kH * kH;
+  boundaries::NodeSupport listed, scanned;
+  std::size_t walls = 0, kept = 0;
+  for (std::size_t w = 0; w < b.P.size(); ++w) {
+    if (b.P.is_fluid(w)) continue;
+    const auto k = static_cast<std::size_t>(b.P.id[w] - b.first_wall);
+    const double xg = b.P.x[w] + b.gx[k], yg = b.P.y[w] + b.gy[k];
+    listed.gather(b.P, &nodes, *b.cells, w, xg, yg, 1, support2);
+    scanned.gather(b.P, nullptr, *b.cells, w, xg, yg, 1, support2);
+    std::vector<std::uint32_t> expected;
+    for (std::size_t j = 0; j < b.P.size(); ++j) {
+      const double dx = b.P.x[j] - xg, dy = b.P.y[j] - yg;
+      if (b.P.is_fluid(j) && dx * dx + dy * dy < support2)
+        expected.push_back(static_cast<std::uint32_t>(j));
+    }
+    REQUIRE(listed.size == expected.size());
+    REQUIRE(scanned.size == expected.size());
+    for (std::size_t t = 0; t < expected.size(); ++t) {
+      const std::uint32_t j = expected[t];
+      CHECK(listed.j[t] == j);
+      CHECK(scanned.j[t] == j);
+      CHECK(listed.dx[t] == b.P.x[j] - xg);
+      CHECK(listed.dy[t] == b.P.y[j] - yg);
+      CHECK(scanned.r2[t] == listed.r2[t]);
+    }
+    ++walls, kept += expected.size();
+  }
+  CHECK(walls == 3 * 40);
+  CHECK(kept > 0);
+}
