@@ -60,6 +60,16 @@ Bed make_bed(int fluid_rows, int layers, Rho rho) {
   return b;
 }
 
+/// Moves every fluid particle by up to 0.3 dp in x and y (seeded) and sorts them again.
+void jitter(Bed& b, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> offset(-0.3 * kDp, 0.3 * kDp);
+  for (std::size_t i = 0; i < b.P.size(); ++i)
+    if (b.P.is_fluid(i)) b.P.x[i] += offset(gen), b.P.y[i] += offset(gen);
+  const auto order = b.cells->bin(b.P.x, b.P.y);
+  b.P.permute(std::vector<std::size_t>(order.begin(), order.end()));
+}
+
 }  // namespace
 
 TEST_CASE("mDBC ghost nodes extrapolate a linear density field exactly") {
@@ -83,12 +93,7 @@ TEST_CASE("mDBC ghost nodes: the node list gives the cells' scan to the bit, and
   // A curved density field and a jittered fluid, so that every neighbour set gives other sums.
   auto rho = [](double y) { return kRho0 + 40.0 * y + 900.0 * y * y; };
   Bed b = make_bed(12, 3, rho);
-  std::mt19937 gen(7);
-  std::uniform_real_distribution<double> jitter(-0.3 * kDp, 0.3 * kDp);
-  for (std::size_t i = 0; i < b.P.size(); ++i)
-    if (b.P.is_fluid(i)) b.P.x[i] += jitter(gen), b.P.y[i] += jitter(gen);
-  const auto order = b.cells->bin(b.P.x, b.P.y);
-  b.P.permute(std::vector<std::size_t>(order.begin(), order.end()));
+  jitter(b, 7);
   boundaries::NodeList nodes(KernelType::WendlandC2, kH, b.first_wall, b.gx, b.gy,
                              std::numeric_limits<double>::infinity());
   // The wall densities from the list and from the scan of `reach` cells: how many differ.
@@ -145,12 +150,7 @@ TEST_CASE("NodeSupport keeps the fluid within the support of a node, in index or
   // the same particles as a brute-force test of every particle, with the same separations.
   auto rho = [](double) { return kRho0; };
   Bed b = make_bed(8, 3, rho);
-  std::mt19937 gen(11);
-  std::uniform_real_distribution<double> jitter(-0.3 * kDp, 0.3 * kDp);
-  for (std::size_t i = 0; i < b.P.size(); ++i)
-    if (b.P.is_fluid(i)) b.P.x[i] += jitter(gen), b.P.y[i] += jitter(gen);
-  const auto order = b.cells->bin(b.P.x, b.P.y);
-  b.P.permute(std::vector<std::size_t>(order.begin(), order.end()));
+  jitter(b, 11);
   boundaries::NodeList nodes(KernelType::WendlandC2, kH, b.first_wall, b.gx, b.gy,
                              std::numeric_limits<double>::infinity());
   REQUIRE(nodes.update(b.P, *b.cells));
