@@ -91,6 +91,11 @@ def add_campaign(folder: Path, note: str, boundary: str, extra: dict[str, object
 
 
 def plot() -> Path:
+    """plot.png: per kind (run-up, overtopping), one line per setting (sound speed, walls, other
+    numerics) through its spacings: the mean |error| over the rows run at that spacing against
+    their median wall time, each point labelled with dp and the number of rows."""
+    import statistics
+
     import matplotlib
 
     matplotlib.use("Agg")
@@ -98,32 +103,37 @@ def plot() -> Path:
 
     with RESULTS.open() as f:
         rows = [r for r in csv.DictReader(f) if r["error_pct"] and r["wall_time_s"]]
-    fig, ax = plt.subplots(figsize=(10.0, 4.8))
-    groups: dict[tuple[str, str, str, str, str], list[dict[str, str]]] = {}
-    for r in rows:
-        extra = json.loads(r.get("numerics") or "{}")
-        if "wall function v1" in r["status"]:  # superseded version, kept apart
-            extra["version"] = "v1"
-        key = (r["kind"], r["row"], r["coefsound"], r["boundary"],
-               json.dumps(extra, sort_keys=True))
-        groups.setdefault(key, []).append(r)
-    for (kind, row, cs, boundary, extra), pts in sorted(groups.items()):
-        more = ", ".join(f"{k} {v}" for k, v in json.loads(extra).items())
-        pts.sort(key=lambda r: float(r["wall_time_s"]))
-        ax.plot([float(r["wall_time_s"]) for r in pts], [float(r["error_pct"]) for r in pts],
-                "s--" if kind == "overtopping" else "o-",
-                label=f"{kind} row {row}, coefsound {cs}, {boundary}"
-                + (f", {more}" if more else ""))
-        for r in pts:
-            ax.annotate(f"dp {float(r['dp']) * 1000:.3g} mm",
-                        (float(r["wall_time_s"]), float(r["error_pct"])), fontsize=7,
-                        xytext=(3, 3), textcoords="offset points")
-    ax.axhline(0.0, color="k", lw=0.5)
-    ax.set_xscale("log")
-    ax.set_xlabel("wall time per case, 1 thread (s)")
-    ax.set_ylabel("error against the laboratory (%)")
-    ax.set_title("Baldock et al. (2012): error vs wall time")
-    ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5))
+    kinds = ("runup", "overtopping")
+    fig, axes = plt.subplots(1, 2, figsize=(13.0, 5.2))
+    for ax, kind in zip(axes, kinds, strict=True):
+        groups: dict[str, dict[float, list[dict[str, str]]]] = {}
+        for r in rows:
+            if r["kind"] != kind:
+                continue
+            extra = json.loads(r.get("numerics") or "{}")
+            if "wall function v1" in r["status"]:  # superseded version, kept apart
+                extra["version"] = "v1"
+            more = ", ".join(f"{k} {v}" for k, v in sorted(extra.items()))
+            setting = f"c {float(r['coefsound']):g}, {r['boundary']}"
+            setting += f", {more}" if more else ""
+            groups.setdefault(setting, {}).setdefault(round(float(r["dp"]), 4), []).append(r)
+        for setting, by_dp in sorted(groups.items()):
+            pts = sorted(
+                (statistics.median(float(r["wall_time_s"]) for r in rs),
+                 statistics.fmean(abs(float(r["error_pct"])) for r in rs), dp, len(rs))
+                for dp, rs in by_dp.items())
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", label=setting)
+            for t, e, dp, n in pts:
+                ax.annotate(f"{dp * 1000:.3g} mm ({n})", (t, e), fontsize=7, xytext=(3, 3),
+                            textcoords="offset points")
+        ax.set_xscale("log")
+        ax.set_ylim(bottom=0.0)
+        ax.set_xlabel("median wall time per case, 1 thread (s)")
+        ax.set_ylabel("mean |error| against the laboratory (%)")
+        ax.set_title(f"{'run-up' if kind == 'runup' else 'overtopping'}: "
+                     "label = dp (rows averaged)")
+        ax.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=1)
+    fig.suptitle("Baldock et al. (2012): error against wall time (benchmarks/speed_accuracy)")
     fig.tight_layout()
     out = HERE / "plot.png"
     fig.savefig(out, dpi=120)
