@@ -4,7 +4,8 @@
 Each point is one case of the validation campaign (overtop.validation, the same template and
 physics as `overtop validation baldock2012`) run with 1 thread; its wall time and its error
 against the laboratory value are appended to results.csv beside this script (with the commit, the
-machine and its load average), and plot.png shows error against wall time.
+machine and its load average), and plot.png shows, per kind, the mean |error| over the rows
+run at each spacing against their median wall time, one line per setting.
 
     python3 benchmarks/speed_accuracy/run.py --case runup:3 --dp 0.02 0.014 0.01 --coefsound 20 10
     python3 benchmarks/speed_accuracy/run.py --plot-only
