@@ -78,15 +78,20 @@ static_assert(kLanes <= NeighbourList::kPad);
 /// A row's length rounded up to whole vectors.
 inline std::size_t padded(std::size_t count) { return (count + kLanes - 1) / kLanes * kLanes; }
 
-/// Adds the j-side terms of one particle's pairs (computed by a vectorised loop into jx, jy, jd)
-/// to the segment's sums, indexed by particle (the j of a list are distinct).
-inline void scatter(const std::uint32_t* nb, std::size_t count, const float* jx, const float* jy,
-                    const float* jd, float* bx, float* by, float* bd) {
+/// One j-side term of a particle's pairs, computed by a vectorised loop into `from` (by entry),
+/// and the segment's sum it adds to, `to` (by particle).
+struct Into {
+  const float* from;
+  float* to;
+};
+
+/// Adds the j-side terms of one particle's pairs to the segment's sums (the j of a list are
+/// distinct), all of them in one pass over the entries.
+template <class... Terms>
+inline void scatter(const std::uint32_t* nb, std::size_t count, Terms... terms) {
   for (std::size_t t = 0; t < count; ++t) {
     const std::uint32_t j = nb[t] & NeighbourList::kIndex;
-    bx[j] += jx[t];
-    by[j] += jy[t];
-    bd[j] += jd[t];
+    ((terms.to[j] += terms.from[t]), ...);
   }
 }
 
@@ -189,6 +194,14 @@ Interaction::Result pair_loop(Particles& P, const Interaction::Work& w) {
       float* const bgx = S.gx.data();
       float* const bgy = S.gy.data();
       float* const bdv = S.dv.data();
+      // A row's j-side terms into the segment's sums, in one pass over its entries.
+      auto scatter_row = [&](const std::uint32_t* nb, std::size_t count) {
+        if constexpr (kShift)
+          scatter(nb, count, Into{jx, bx - o}, Into{jy, by - o}, Into{jd, bd - o},
+                  Into{jgx, bgx - o}, Into{jgy, bgy - o}, Into{jdv, bdv - o});
+        else
+          scatter(nb, count, Into{jx, bx - o}, Into{jy, by - o}, Into{jd, bd - o});
+      };
       float seg_vmax = 0.0f;
       double seg_moved2 = 0.0;
       for (std::size_t i = g.first; i < g.last; ++i) {
@@ -250,8 +263,7 @@ Interaction::Result pair_loop(Particles& P, const Interaction::Work& w) {
               jdv[t] = -vol_i * q.F * q.r2;
             }
           }
-          scatter(nb, count, jx, jy, jd, bx - o, by - o, bd - o);
-          if constexpr (kShift) scatter(nb, count, jgx, jgy, jdv, bgx - o, bgy - o, bdv - o);
+          scatter_row(nb, count);
           if constexpr (!Wall::wall_as_fluid) {
             for (std::size_t t = 0; t < count; ++t) {
               if ((nb[t] & kNotFluid) == 0) continue;
@@ -303,8 +315,7 @@ Interaction::Result pair_loop(Particles& P, const Interaction::Work& w) {
               jdv[t] = -vol_i * q.F * q.r2;
             }
           }
-          scatter(nb, count, jx, jy, jd, bx - o, by - o, bd - o);
-          if constexpr (kShift) scatter(nb, count, jgx, jgy, jdv, bgx - o, bgy - o, bdv - o);
+          scatter_row(nb, count);
         } else {
           // A repulsive wall particle: its force on the fluid particles after it in the list.
           for (std::size_t t = 0; t < count; ++t) {
