@@ -467,10 +467,7 @@ float sps_pass(const Particles& P, const Interaction::SpsWork& w) {
           jxx[t] = vol_i * du * dx, jxy[t] = vol_i * du * dy;
           jyx[t] = vol_i * dv * dx, jyy[t] = vol_i * dv * dy;
         }
-        for (std::size_t t = 0; t < count; ++t) {  // the j are distinct
-          const std::uint32_t j = nb[t] & kIndex;
-          bxx[j] += jxx[t], bxy[j] += jxy[t], byx[j] += jyx[t], byy[j] += jyy[t];
-        }
+        scatter(nb, count, Into{jxx, bxx}, Into{jxy, bxy}, Into{jyx, byx}, Into{jyy, byy});
         bxx[i] += gxx, bxy[i] += gxy, byx[i] += gyx, byy[i] += gyy;
       }
     }
