@@ -22,6 +22,7 @@ import argparse
 import csv
 import json
 import os
+import statistics
 import sys
 from pathlib import Path
 
@@ -95,8 +96,6 @@ def plot() -> Path:
     """plot.png: per kind (run-up, overtopping), one line per setting (sound speed, walls, other
     numerics) through its spacings: the mean |error| over the rows run at that spacing against
     their median wall time, each point labelled with dp and the number of rows."""
-    import statistics
-
     import matplotlib
 
     matplotlib.use("Agg")
