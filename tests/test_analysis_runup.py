@@ -17,6 +17,7 @@ import numpy as np
 import overtop
 import pytest
 from overtop.analysis import Slope, runup_criteria, runup_sensitivity, slope_of
+from overtop.analysis.runup import DEFAULT_SUPPORT_DP
 
 DP = 0.01  # m
 SLOPE = Slope(start=(0.0, 0.0), end=(3.0, 0.3), swl=0.1)  # tan(beta) = 0.1
@@ -125,8 +126,51 @@ def test_dry_slope_and_spray_give_zero() -> None:
     x, y = to_xy(s, n)
     r = runup_criteria(x, y, SLOPE, DP)
     assert set(r) == {"rank_1", "rank_3", "rank_5", "rank_10", "neighbours_1", "neighbours_3",
-                      "neighbours_6", "depth_0.5", "depth_1"}
+                      "neighbours_6", "depth_0.5", "depth_1", "linked_2",
+                      f"linked_{DEFAULT_SUPPORT_DP:g}"}
     assert all(v == 0.0 for v in r.values())
+
+
+def test_linked_front_follows_a_row_spread_thin_and_leaves_out_spray() -> None:
+    """The tongue that shifting along the bed leaves (docs/validation.md §4.18): a body three
+    layers deep, then a single row 2.5 dp apart (no particle of it has 3 neighbours within
+    2 dp, and it leaves pairs of empty dp bins), then a clump 5 dp beyond the row (spray)."""
+    s0 = SLOPE.shoreline
+    body_s, body_n = lattice(s0, s0 + 0.2, DP, 3)
+    row_s = body_s.max() + 2.5 * DP * np.arange(1, 31)
+    spray_s = row_s[-1] + 5.0 * DP + np.arange(3) * DP
+    s = np.concatenate([body_s, row_s, spray_s])
+    n = np.concatenate([body_n, np.full(row_s.size + spray_s.size, 0.5 * DP)])
+    r = runup_criteria(*to_xy(s, n), SLOPE, DP, ranks=(1,), neighbours=(3,), depths=(1.0,),
+                       bin_width=DP, links=(2.0, 3.4))
+    el = SLOPE.elevation
+    assert r["linked_3.4"] == pytest.approx(el(row_s[-1]), abs=1e-12)
+    assert r["linked_2"] == pytest.approx(el(body_s.max()), abs=1e-12)  # the row's gaps: 2.5 dp
+    assert r["rank_1"] == pytest.approx(el(spray_s[-1]), abs=1e-12)
+    assert r["neighbours_3"] <= el(body_s.max()) + 1e-12
+    assert r["depth_1"] < el(body_s.max() + 3 * DP)
+
+
+def test_linked_front_follows_a_chain_that_doubles_back() -> None:
+    """C is within 3.4 dp of the body's end, B only of C (behind C along the slope, higher
+    above it) and D only of B: a sweep up the slope meets B before C and stops at C."""
+    s0 = SLOPE.shoreline
+    body = s0 + 0.5 * DP + DP * np.arange(10)
+    b = body[-1]
+    s = np.concatenate([body, [b + 3.0 * DP, b + 2.0 * DP, b + 5.3 * DP]])
+    n = np.concatenate([np.full(body.size, 0.5 * DP), [0.5 * DP, 3.4 * DP, 3.4 * DP]])
+    r = runup_criteria(*to_xy(s, n), SLOPE, DP, ranks=(), neighbours=(), depths=(),
+                       links=(3.4,))
+    assert r["linked_3.4"] == pytest.approx(SLOPE.elevation(b + 5.3 * DP), abs=1e-12)
+
+
+def test_linked_front_needs_water_at_the_shoreline() -> None:
+    """Water stranded up the slope, none within a link of the shoreline: no linked front."""
+    s = SLOPE.shoreline + 0.3 + DP * np.arange(10)
+    r = runup_criteria(*to_xy(s, np.full(s.size, 0.5 * DP)), SLOPE, DP, ranks=(1,),
+                       neighbours=(), depths=(), links=(3.4,))
+    assert r["linked_3.4"] == 0.0
+    assert r["rank_1"] > 0.0
 
 
 def test_front_past_the_slope_end_counts_as_the_end() -> None:
@@ -140,6 +184,7 @@ def test_front_past_the_slope_end_counts_as_the_end() -> None:
 @pytest.mark.parametrize(("kwargs", "key"), [
     ({"dp": 0.0}, "dp"), ({"ranks": (0,)}, "ranks"), ({"neighbours": (0,)}, "neighbours"),
     ({"depths": (-1.0,)}, "depths"), ({"bin_width": 0.0}, "bin_width"),
+    ({"links": (0.0,)}, "links"),
 ])
 def test_bad_arguments_name_the_argument(kwargs: dict[str, Any], key: str) -> None:
     args: dict[str, Any] = {"dp": DP, **kwargs}
@@ -184,6 +229,7 @@ def test_engine_criteria_are_reproduced_at_every_snapshot(surge: overtop.Run) ->
     slope = slope_of(surge)
     dp = float(surge.attrs["dp"])
     film = float(surge.attrs["runup_film_thickness"])
+    link = float(surge.attrs["kernel_support"]) / dp
     t = surge.series["time"]
     climbed = 0
     for i in range(surge.n_snapshots):
@@ -193,11 +239,13 @@ def test_engine_criteria_are_reproduced_at_every_snapshot(surge: overtop.Run) ->
         j = int(row[0])
         fluid = snap.type == 0
         r = runup_criteria(snap.x[fluid], snap.y[fluid], slope, dp, ranks=(1,),
-                           neighbours=(3, 6), depths=(film / dp,), bin_width=dp)
+                           neighbours=(3, 6), depths=(film / dp,), bin_width=dp,
+                           links=(link,))
         assert r["rank_1"] == surge.series["runup_highest_particle"][j]
         assert r["neighbours_3"] == surge.series["runup"][j]
         assert r["neighbours_6"] == surge.series["runup_strict"][j]
         assert r[f"depth_{film / dp:g}"] == surge.series["runup_film_tip"][j]
+        assert r[f"linked_{link:g}"] == surge.series["runup_linked"][j]
         climbed += r["neighbours_3"] > 2 * dp
     assert climbed >= 5  # the surge did run up the slope in several snapshots
 
@@ -209,6 +257,9 @@ def test_sensitivity_orders_the_criteria(surge: overtop.Run) -> None:
     assert r["rank_1"] >= r["rank_3"] >= r["rank_5"] >= r["rank_10"] > 0.0
     assert r["rank_1"] >= r["neighbours_1"] >= r["neighbours_3"] >= r["neighbours_6"] > 0.0
     assert r["depth_0.5"] >= r["depth_1"] > 0.0
+    # a longer link can only join as much as a shorter one, or more
+    support = float(surge.attrs["kernel_support"]) / float(surge.attrs["dp"])
+    assert r[f"linked_{support:g}"] >= r["linked_2"] > 0.0
     # the engine samples its series more often than the snapshots: it sees at least as high
     assert r["runup_series"] >= r["neighbours_3"]
 
@@ -226,10 +277,11 @@ def test_command_prints_every_criterion(surge: overtop.Run,
                                         capsys: pytest.CaptureFixture[str]) -> None:
     from overtop.cli import main
 
-    assert main(["runup", str(surge.path), "--json", "--ranks", "2", "--depths", "1.5"]) == 0
+    assert main(["runup", str(surge.path), "--json", "--ranks", "2", "--depths", "1.5",
+                 "--links", "3"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert set(out["runup_m"]) == {"rank_2", "neighbours_1", "neighbours_3", "neighbours_6",
-                                   "depth_1.5", "snapshots", "runup_series"}
-    assert out["runup_m"] == runup_sensitivity(surge, ranks=(2,), depths=(1.5,))
+                                   "depth_1.5", "linked_3", "snapshots", "runup_series"}
+    assert out["runup_m"] == runup_sensitivity(surge, ranks=(2,), depths=(1.5,), links=(3.0,))
     assert main(["runup", str(surge.path), "--neighbours", "3,a"]) == 1
     assert "--neighbours: comma-separated integers expected" in capsys.readouterr().err

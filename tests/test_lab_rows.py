@@ -184,7 +184,8 @@ def test_a_front_at_the_end_of_the_slope_fails_the_row(tmp_path: Path,
             n = 5
             self.series = {"gauge_eta": np.full((n, 3), 0.06), "runup": np.linspace(0, runup, n),
                            "runup_highest_particle": np.full(n, runup),
-                           "runup_strict": np.full(n, runup), "runup_film_tip": np.full(n, runup)}
+                           "runup_strict": np.full(n, runup), "runup_film_tip": np.full(n, runup),
+                           "runup_linked": np.full(n, runup)}
 
     for runup, ok in ((0.5 * top, True), (top, False)):
         monkeypatch.setattr(overtop, "simulate", lambda *a, r=runup, **k: FakeRun(r))

@@ -73,7 +73,8 @@ def _cmd_runup(args: argparse.Namespace) -> int:
         run, ranks=_number_list(args.ranks, "--ranks", int),
         neighbours=_number_list(args.neighbours, "--neighbours", int),
         depths=_number_list(args.depths, "--depths", float),
-        bin_width=None if args.bin_width is None else args.bin_width * float(run.attrs["dp"]))
+        bin_width=None if args.bin_width is None else args.bin_width * float(run.attrs["dp"]),
+        links=None if args.links is None else _number_list(args.links, "--links", float))
     depth = float(run.attrs.get("wave_depth", 0.0))
     if args.json:
         print(json.dumps({"result": str(run.path), "wave_depth_m": depth, "runup_m": r},
@@ -202,7 +203,10 @@ def build_parser() -> argparse.ArgumentParser:
                        description="The largest run-up over the run's snapshots under each "
                        "criterion of overtop.analysis.runup: rank_k (the k-th furthest particle "
                        "over the slope), neighbours_n (the furthest with n fluid neighbours "
-                       "within 2 dp), depth_f (the end of a film f dp deep); runup_series is the "
+                       "within 2 dp), depth_f (the end of a film f dp deep), linked_l (the "
+                       "furthest particle joined to the shoreline's water by links shorter than "
+                       "l dp; by default 2 and the kernel support, the engine's runup_linked); "
+                       "runup_series is the "
                        "engine's default criterion, sampled at every series interval.")
     p.add_argument("result", help="the run's .h5 file (its case needs measure.runup.slope)")
     p.add_argument("--ranks", default="1,3,5,10", help="k of rank_k (default 1,3,5,10)")
@@ -210,6 +214,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--depths", default="0.5,1", help="f of depth_f, in dp (default 0.5,1)")
     p.add_argument("--bin-width", type=float,
                    help="the depth criteria's bin width along the slope, in dp (default 2)")
+    p.add_argument("--links", help="l of linked_l, in dp (default 2 and the run's kernel "
+                   "support)")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=_cmd_runup)
 

@@ -629,6 +629,9 @@ void Simulation::define_series() {
     col("runup_film_tip", "m",
         "end of the continuous film (>= measure.runup.film_thickness) on the slope, above still "
         "water");
+    col("runup_linked", "m",
+        "furthest fluid particle over the slope joined to the water at the still-water shoreline "
+        "by particles each within the kernel support of the next, above still water");
   }
   if (case_.overtopping.enabled) {
     col("overtopping_volume", "m3/m",
@@ -675,10 +678,12 @@ void Simulation::record_series() {
     row.push_back(measures::surface_at(P_, case_.numerics.kernel, res_.h, res_.mass, xg, case_.dp) -
                   (std::isnan(res_.swl) ? 0.0 : res_.swl));
   if (case_.runup.enabled) {
-    const auto r =
-        measures::runup(P_, *cells_, case_.runup, res_.swl, case_.dp, res_.film, kRunupNeighbours);
-    row.insert(row.end(), {r.connected, r.highest_particle, r.connected_strict, r.film_tip});
-    track_front(t_, r.connected,
+    const auto r = measures::runup(P_, *cells_, case_.runup, res_.swl, case_.dp, res_.film,
+                                   kRunupNeighbours, res_.support);
+    row.insert(row.end(),
+               {r.connected, r.highest_particle, r.connected_strict, r.film_tip, r.linked});
+    // the run goes on while either body-of-water criterion is near its peak
+    track_front(t_, std::max(r.connected, r.linked),
                 case_.overtopping.enabled && overtopped_ != overtopped_at_last_sample_);
   }
   if (case_.overtopping.enabled) {
@@ -870,11 +875,11 @@ double Simulation::restore(const std::string& path, Hdf5Writer* out) {
   // The run-up and overtopping so far (for measure.runup.stop_when_receded), from the restored
   // series, as record_series saw them.
   if (case_.runup.enabled) {
-    const auto r = in.series("runup", width);
+    const auto r = in.series("runup", width), l = in.series("runup_linked", width);
     const auto v =
         case_.overtopping.enabled ? in.series("overtopping_volume", width) : std::vector<double>{};
-    for (std::size_t k = 0; k < rows && k < r.size(); ++k)
-      track_front(times[k], r[k], k > 0 && k < v.size() && v[k] != v[k - 1]);
+    for (std::size_t k = 0; k < rows && k < r.size() && k < l.size(); ++k)
+      track_front(times[k], std::max(r[k], l[k]), k > 0 && k < v.size() && v[k] != v[k - 1]);
   }
 
   // The new file starts with everything the old one held up to the snapshot.

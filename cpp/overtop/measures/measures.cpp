@@ -8,7 +8,38 @@ namespace overtop::measures {
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// The furthest s (m along the slope) of the particles joined to the shoreline s0 by links
+/// shorter than `link` (m), over `by_s`: the particles over the slope with their s, furthest
+/// first. NaN where no particle lies within `link` of the shoreline. A breadth-first search
+/// from those seeds; a particle's partners are found among those within `link` of it in s.
+double linked_front(const Particles& P, const std::vector<std::pair<double, std::size_t>>& by_s,
+                    double s0, double link) {
+  const std::size_t n = by_s.size();
+  std::vector<char> joined(n, 0);
+  std::vector<std::size_t> queue;  // positions in by_s
+  for (std::size_t k = 0; k < n; ++k)
+    if (by_s[k].first < s0 + link) joined[k] = 1, queue.push_back(k);
+  const double link2 = link * link;
+  double front = kNaN;
+  while (!queue.empty()) {
+    const std::size_t k = queue.back();
+    queue.pop_back();
+    const auto [s_k, i] = by_s[k];
+    if (!(front >= s_k)) front = s_k;
+    // by_s falls with the position: partners lie in (s_k + link, s_k - link) in that order
+    const auto first = std::partition_point(by_s.begin(), by_s.end(),
+                                            [&](const auto& e) { return e.first >= s_k + link; });
+    for (auto it = first; it != by_s.end() && it->first > s_k - link; ++it) {
+      const std::size_t m = static_cast<std::size_t>(it - by_s.begin());
+      if (joined[m]) continue;
+      const double dx = P.x[it->second] - P.x[i], dy = P.y[it->second] - P.y[i];
+      if (dx * dx + dy * dy < link2) joined[m] = 1, queue.push_back(m);
+    }
+  }
+  return front;
 }
+}  // namespace
 
 double surface_at(const Particles& P, KernelType kernel, double h, double mass, double x_g,
                   double dp) {
@@ -64,7 +95,7 @@ int fluid_neighbours(const Particles& P, const CellList& cells, std::size_t i, d
 }
 
 RunupResult runup(const Particles& P, const CellList& cells, const RunupSpec& slope, double swl,
-                  double dp, double film, int min_neighbours) {
+                  double dp, double film, int min_neighbours, double link) {
   const Vec2 A = slope.slope_start, B = slope.slope_end;
   const double L = (B - A).norm();
   const Vec2 t = (B - A) / L, n(-t.y(), t.x());
@@ -86,7 +117,7 @@ RunupResult runup(const Particles& P, const CellList& cells, const RunupSpec& sl
     ++count[b];
     s_max[b] = std::max(s_max[b], s);
   }
-  RunupResult r{0.0, 0.0, 0.0, 0.0};  // 0 until the water climbs above the still level
+  RunupResult r{0.0, 0.0, 0.0, 0.0, 0.0};  // 0 until the water climbs above the still level
   // The front is where the water reaches along the slope: R is the slope's elevation at the
   // furthest qualifying particle's projection (the wetted line), not the particle's own height.
   auto elevation = [&](double s) { return A.y() + std::min(s, L) * t.y() - swl; };
@@ -118,6 +149,8 @@ RunupResult runup(const Particles& P, const CellList& cells, const RunupSpec& sl
     }
   }
   if (last_wet >= 0) r.film_tip = A.y() + std::min(s_max[last_wet], L) * t.y() - swl;
+  if (const double s_f = linked_front(P, by_s, s0, link); std::isfinite(s_f))
+    r.linked = elevation(s_f);
   return r;
 }
 

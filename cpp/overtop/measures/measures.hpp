@@ -35,12 +35,18 @@ int fluid_neighbours(const Particles& P, const CellList& cells, std::size_t i, d
 ///  - connected_strict: as `connected` with twice the neighbours (sensitivity);
 ///  - film_tip: the slope elevation at the end of the continuous film: bins of width dp along
 ///    s are wet when they hold at least film/dp particles (film thickness x bin width / dp^2),
-///    the front advances over wet bins from the shoreline, bridging single dry bins.
+///    the front advances over wet bins from the shoreline, bridging single dry bins;
+///  - linked: the furthest such particle joined to the water at the still-water shoreline by a
+///    chain of such particles, each closer than `link` (m) to the next. With `link` the kernel's
+///    support, that is the water the model holds together: a particle feels every particle
+///    within the support, so a chain of them is one body of water, however thin it has been
+///    spread along the bed, and a particle or clump further than the support from all of it is
+///    ballistic, i.e. spray. The seeds are the particles within `link` of the shoreline.
 struct RunupResult {
-  double connected, highest_particle, connected_strict, film_tip;  // m above still water
+  double connected, highest_particle, connected_strict, film_tip, linked;  // m above still water
 };
 RunupResult runup(const Particles& P, const CellList& cells, const RunupSpec& slope, double swl,
-                  double dp, double film, int min_neighbours);
+                  double dp, double film, int min_neighbours, double link);
 
 /// Net volume per metre of crest width that crossed x = x_c in +x during a step
 /// (m^3/m; +1 particle volume per left-to-right crossing, -1 per return).

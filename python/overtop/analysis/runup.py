@@ -1,7 +1,8 @@
 """Run-up under several criteria for the front: how R depends on what counts as water.
 
-The engine measures run-up at every series sample with one default criterion and three
-variants (``runup``, ``runup_strict``, ``runup_highest_particle``, ``runup_film_tip``;
+The engine measures run-up at every series sample with one default criterion and four
+variants (``runup``, ``runup_strict``, ``runup_highest_particle``, ``runup_film_tip``,
+``runup_linked``;
 docs/case_reference.md, ``measure.runup``). A thin swash tongue in SPH is a few particles thick
 or a single layer, so R depends on where the front is taken to end. This module evaluates a
 family of criteria on a run's snapshots so that a user can see that dependence. The engine's
@@ -29,6 +30,13 @@ Criteria (the names are the keys of the result):
     is the far end (furthest particle) of the last bin deeper than f dp, reached from the
     shoreline with at most one shallower bin bridged at a time. With ``bin_width = dp`` and f = 1
     this is the engine's ``runup_film_tip``.
+``linked_l``
+    the furthest particle joined to the water at the shoreline by a chain of particles over the
+    slope, each closer than l dp to the next; the seeds are the particles within l dp of the
+    shoreline. With l the kernel's support (``kernel_support`` / ``dp``; ``DEFAULT_SUPPORT_DP``,
+    3.39, at the engine's defaults) this is the engine's ``runup_linked``: the water the model holds
+    together, however thinly it is spread along the bed, without the particles further than the
+    support from all of it (spray, which feels none of it).
 
 Every criterion is evaluated on each snapshot, and its largest value over the run is the run's
 R. Snapshots are usually far apart (``run.output_interval``), so for this analysis run with
@@ -59,6 +67,8 @@ FloatArray = NDArray[np.float64]
 NEIGHBOUR_RADIUS_DP = 2.0
 DEFAULT_NEIGHBOURS = 3
 SPRAY_HEIGHT_DP = 4.0
+#: The kernel support at the engine's defaults, in dp: Wendland C2 reaches 2 h, h = 1.2 sqrt(2) dp.
+DEFAULT_SUPPORT_DP = 2.0 * 1.2 * math.sqrt(2.0)
 
 
 @dataclass(frozen=True)
@@ -137,18 +147,45 @@ def _film_front(s: FloatArray, s0: float, s_end: float, width: float, needed: fl
     return float(far[last]) if last >= 0 else math.nan
 
 
+def _linked_front(s: FloatArray, x: FloatArray, y: FloatArray, s0: float, link: float) -> float:
+    """Furthest s (m) of the points joined to the shoreline s0 by links shorter than ``link``
+    (m), seeded by the points within ``link`` of it; NaN where there are none. Breadth first,
+    each point's partners among the points within ``link`` of it in s."""
+    order = np.argsort(s, kind="stable")
+    ss, xs, ys = s[order], x[order], y[order]
+    joined = ss < s0 + link
+    frontier = np.flatnonzero(joined)
+    if frontier.size == 0:
+        return math.nan
+    lo = np.searchsorted(ss, ss - link, side="right")
+    hi = np.searchsorted(ss, ss + link, side="left")
+    link2 = link * link
+    while frontier.size:
+        new: list[NDArray[np.intp]] = []
+        for k in frontier:
+            cand = np.arange(lo[k], hi[k])
+            cand = cand[~joined[cand]]
+            near = cand[(xs[cand] - xs[k]) ** 2 + (ys[cand] - ys[k]) ** 2 < link2]
+            joined[near] = True
+            new.append(near)
+        frontier = np.concatenate(new) if new else np.empty(0, dtype=np.intp)
+    return float(ss[joined].max())
+
+
 def runup_criteria(
     x: ArrayLike, y: ArrayLike, slope: Slope, dp: float, *,
     ranks: Sequence[int] = (1, 3, 5, 10),
     neighbours: Sequence[int] = (1, DEFAULT_NEIGHBOURS, 2 * DEFAULT_NEIGHBOURS),
     depths: Sequence[float] = (0.5, 1.0),
     bin_width: float | None = None,
+    links: Sequence[float] = (2.0, DEFAULT_SUPPORT_DP),
 ) -> dict[str, float]:
     """Run-up (m above still water) of one state of the fluid under each criterion.
 
     ``x``, ``y``: the fluid particles' positions (m); ``dp``: the particle spacing (m);
-    ``bin_width``: the depth criteria's bin width along the slope (m, default 2 dp). A criterion
-    that no particle meets gives 0, as the engine's measure does before the water climbs.
+    ``bin_width``: the depth criteria's bin width along the slope (m, default 2 dp); ``links``:
+    the linked criteria's link lengths (dp). A criterion that no particle meets gives 0, as the
+    engine's measure does before the water climbs.
     """
     if not dp > 0.0:
         raise ValueError(f"dp: must be > 0 m, got {dp!r}")
@@ -164,6 +201,9 @@ def runup_criteria(
     for f in depths:
         if not f > 0.0:
             raise ValueError(f"depths: each must be > 0 (in dp), got {f!r}")
+    for li in links:
+        if not li > 0.0:
+            raise ValueError(f"links: each must be > 0 (in dp), got {li!r}")
     xf = np.asarray(x, dtype=np.float64)
     yf = np.asarray(y, dtype=np.float64)
     s, n = slope.coordinates(xf, yf)
@@ -199,6 +239,8 @@ def runup_criteria(
         # a bin of width w holding m particles is m dp^2 / w deep: f dp needs m >= f w / dp
         needed = math.ceil(f * width / dp - 1e-9)
         out[f"depth_{f:g}"] = at(_film_front(s[over], s0, s_end, width, needed))
+    for li in links:
+        out[f"linked_{li:g}"] = at(_linked_front(s[over], xf[over], yf[over], s0, li * dp))
     return out
 
 
@@ -219,22 +261,27 @@ def runup_sensitivity(
     neighbours: Sequence[int] = (1, DEFAULT_NEIGHBOURS, 2 * DEFAULT_NEIGHBOURS),
     depths: Sequence[float] = (0.5, 1.0),
     bin_width: float | None = None,
+    links: Sequence[float] | None = None,
 ) -> dict[str, float]:
     """Largest run-up over the run's snapshots under each criterion (m above still water).
 
     The criteria are those of :func:`runup_criteria`, with the same arguments, on the run's
-    slope (:func:`slope_of`) and spacing. The result also holds ``snapshots``, the number of
+    slope (:func:`slope_of`) and spacing; ``links`` defaults to 2 dp and the run's kernel
+    support (the engine's ``runup_linked``). The result also holds ``snapshots``, the number of
     snapshots evaluated, and ``runup_series``, the largest of the engine's own ``runup`` series
     (sampled more often, so it may exceed ``neighbours_3``).
     """
     slope = slope_of(run)
     dp = float(run.attrs["dp"])
+    if links is None:
+        links = (2.0, float(run.attrs["kernel_support"]) / dp)
     best: dict[str, float] = {}
     for i in range(run.n_snapshots):
         snap = run.snapshot(i)
         fluid = snap.type == FLUID
         r = runup_criteria(snap.x[fluid], snap.y[fluid], slope, dp, ranks=ranks,
-                           neighbours=neighbours, depths=depths, bin_width=bin_width)
+                           neighbours=neighbours, depths=depths, bin_width=bin_width,
+                           links=links)
         for k, v in r.items():
             best[k] = max(best.get(k, 0.0), v)
     best["snapshots"] = float(run.n_snapshots)

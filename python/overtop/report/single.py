@@ -477,8 +477,9 @@ class Measured:
     """What the SPH run measured in the window [t_start, t_end] (s).
 
     Run-up (m above SWL): ``runup`` the connected-water criterion (maximum), ``runup_strict``
-    with twice the neighbours, ``runup_film_tip`` the continuous-film tip and
-    ``runup_highest_particle``;
+    with twice the neighbours, ``runup_film_tip`` the continuous-film tip,
+    ``runup_highest_particle``, and ``runup_linked`` the furthest particle linked to the
+    shoreline's water through the kernel support (NaN for runs without that series);
     ``runup_truncated`` when the front reached the top of the run-up slope (``slope_top``), so
     the untruncated run-up is larger. For wave trains ``runup_2pct`` is the level exceeded by 2 %
     of the waves (from ``n_runup_peaks`` individual peaks) and ``runup_mean_peak`` their mean.
@@ -492,6 +493,7 @@ class Measured:
     runup_strict: float
     runup_film_tip: float
     runup_highest_particle: float
+    runup_linked: float
     runup_truncated: bool
     runup_2pct: float
     runup_mean_peak: float
@@ -509,10 +511,11 @@ class Measured:
     def table(self) -> list[tuple[str, Any, str]]:
         return [
             ("window", f"{fmt(self.t_start)} – {fmt(self.t_end)}", "s"),
-            ("run-up R (film tip, maximum)", self.runup, "m"),
+            ("run-up R (3 neighbours within 2 dp, maximum)", self.runup, "m"),
             ("run-up, twice the neighbours", self.runup_strict, "m"),
             ("run-up, continuous-film tip", self.runup_film_tip, "m"),
             ("run-up, highest fluid particle", self.runup_highest_particle, "m"),
+            ("run-up, linked through the kernel support", self.runup_linked, "m"),
             ("run-up reached the top of the slope", self.runup_truncated, ""),
             ("run-up R2% (wave trains)", self.runup_2pct, "m"),
             ("mean run-up peak (wave trains)", self.runup_mean_peak, "m"),
@@ -621,6 +624,7 @@ def measured(
         runup_strict=_nanmax(part("runup_strict")),
         runup_film_tip=_nanmax(part("runup_film_tip")),
         runup_highest_particle=_nanmax(part("runup_highest_particle")),
+        runup_linked=_nanmax(part("runup_linked")),
         runup_truncated=truncated,
         runup_2pct=r2,
         runup_mean_peak=mean_peak,
@@ -998,17 +1002,18 @@ def plot_overtopping(run: Run, comp: RunComparison) -> Figure:
 
 
 def plot_runup(run: Run, comp: RunComparison) -> Figure:
-    """Run-up traces (film tip, half/double film, highest particle) with Rc and the slope top."""
+    """Run-up traces (each criterion of the engine's) with Rc and the slope top."""
     fig = new_figure(7.5, 3.6)
     ax = fig.subplots()
     t = np.asarray(run.series["time"], dtype=float)
-    for key, label, style in (("runup", "film tip (R)", "-"),
+    for key, label, style in (("runup", "3 neighbours within 2 dp (R)", "-"),
                               ("runup_strict", "twice the neighbours", ":"),
                               ("runup_film_tip", "continuous-film tip", "--"),
-                              ("runup_highest_particle", "highest particle", "-.")):
+                              ("runup_highest_particle", "highest particle", "-."),
+                              ("runup_linked", "linked through the support", (0, (5, 1, 1, 1)))):
         a = run.series.get(key)
         if a is not None and np.isfinite(a).any():
-            ax.plot(t, np.asarray(a) * 1000.0, style, lw=1.0, label=label)
+            ax.plot(t, np.asarray(a) * 1000.0, linestyle=style, lw=1.0, label=label)
     st = comp.structure
     if st.freeboard is not None:
         ax.axhline(st.freeboard * 1000.0, color="r", lw=0.8, label=f"Rc = {fmt(st.freeboard)} m")

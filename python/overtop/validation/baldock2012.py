@@ -308,6 +308,7 @@ def _run_one(args: tuple[Row, dict[str, Any], str, bool]) -> dict[str, Any]:
             R_highest_over_d=float(np.nanmax(s["runup_highest_particle"]) / row.d),
             R_strict_over_d=float(np.nanmax(s["runup_strict"]) / row.d),
             R_film_over_d=float(np.nanmax(s["runup_film_tip"]) / row.d),
+            R_linked_over_d=float(np.nanmax(s["runup_linked"]) / row.d),
             V_L_per_m=run.overtopping_volume,
             leaked_L_per_m=_leaked(run, case),
         )
@@ -381,7 +382,7 @@ def run_validation(
 
 #: The record fields an ensemble reports as its members' median.
 MEDIAN_FIELDS = ("sph", "R_over_d", "R_highest_over_d", "R_strict_over_d", "R_film_over_d",
-                 "V_L_per_m", "H_toe", "leaked_L_per_m", "wall_time_s")
+                 "R_linked_over_d", "V_L_per_m", "H_toe", "leaked_L_per_m", "wall_time_s")
 
 
 def combine_members(group: Sequence[dict[str, Any]]) -> dict[str, Any]:
