@@ -11,8 +11,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// The furthest s (m along the slope) of the particles joined to the shoreline s0 by links
 /// shorter than `link` (m), over `by_s`: the particles over the slope with their s, furthest
-/// first. NaN where no particle lies within `link` of the shoreline. A breadth-first search
-/// from those seeds; a particle's partners are found among those within `link` of it in s.
+/// first. NaN where no particle lies within `link` of the shoreline. Every link is followed from
+/// those seeds (a stack of particles to visit); a particle's partners are found among those
+/// within `link` of it in s.
 double linked_front(const Particles& P, const std::vector<std::pair<double, std::size_t>>& by_s,
                     double s0, double link) {
   const std::size_t n = by_s.size();

@@ -150,7 +150,8 @@ def _film_front(s: FloatArray, s0: float, s_end: float, width: float, needed: fl
 def _linked_front(s: FloatArray, x: FloatArray, y: FloatArray, s0: float, link: float) -> float:
     """Furthest s (m) of the points joined to the shoreline s0 by links shorter than ``link``
     (m), seeded by the points within ``link`` of it; NaN where there are none. Breadth first,
-    each point's partners among the points within ``link`` of it in s."""
+    each point's partners among the points within ``link`` of it in s (the set joined is the
+    engine's, which visits them in another order)."""
     order = np.argsort(s, kind="stable")
     ss, xs, ys = s[order], x[order], y[order]
     joined = ss < s0 + link
