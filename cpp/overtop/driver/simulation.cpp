@@ -656,8 +656,8 @@ bool Simulation::receded() const {
   return t_ - t_active_ >= std::sqrt(2.0 * (1.0 - f) * runup_peak_ / case_.gravity) / sin_beta;
 }
 
-void Simulation::track_front(double t, double runup, bool crossed) {
-  if (std::isfinite(runup)) runup_now_ = runup;
+void Simulation::track_front(double t, double runup, double linked, bool crossed) {
+  if (const double front = std::max(runup, linked); std::isfinite(front)) runup_now_ = front;
   runup_peak_ = std::max(runup_peak_, runup_now_);
   if (runup_now_ >= case_.runup.stop_when_receded * runup_peak_ || crossed) t_active_ = t;
 }
@@ -682,8 +682,7 @@ void Simulation::record_series() {
                                    kRunupNeighbours, res_.support);
     row.insert(row.end(),
                {r.connected, r.highest_particle, r.connected_strict, r.film_tip, r.linked});
-    // the run goes on while either body-of-water criterion is near its peak
-    track_front(t_, std::max(r.connected, r.linked),
+    track_front(t_, r.connected, r.linked,
                 case_.overtopping.enabled && overtopped_ != overtopped_at_last_sample_);
   }
   if (case_.overtopping.enabled) {
@@ -879,7 +878,7 @@ double Simulation::restore(const std::string& path, Hdf5Writer* out) {
     const auto v =
         case_.overtopping.enabled ? in.series("overtopping_volume", width) : std::vector<double>{};
     for (std::size_t k = 0; k < rows && k < r.size() && k < l.size(); ++k)
-      track_front(times[k], std::max(r[k], l[k]), k > 0 && k < v.size() && v[k] != v[k - 1]);
+      track_front(times[k], r[k], l[k], k > 0 && k < v.size() && v[k] != v[k - 1]);
   }
 
   // The new file starts with everything the old one held up to the snapshot.

@@ -146,10 +146,12 @@ class Simulation {
   void record_series();
   /// Whether measure.runup.stop_when_receded ends the run now.
   bool receded() const;
-  /// The state receded() reads, from one series sample at time t (s): the run-up front's rise
-  /// (m, NaN where none was found) and whether water crossed the overtopping section since the
-  /// previous sample. record_series and restore both go through it.
-  void track_front(double t, double runup, bool crossed);
+  /// The state receded() reads, from one series sample at time t (s): the rises (m, NaN where
+  /// none was found) of the two body-of-water fronts, `runup` and `runup_linked`, of which the
+  /// further is the front (the run goes on while either is near its peak), and whether water
+  /// crossed the overtopping section since the previous sample. record_series and restore both
+  /// go through it.
+  void track_front(double t, double runup, double linked, bool crossed);
   void define_series();
 
   Case case_;
