@@ -268,6 +268,13 @@ def _calibrate_at_toe(row: Row, case: dict[str, Any]) -> tuple[dict[str, Any], d
     }
 
 
+#: The record's run-up fields (R/d, the largest over the run) and the engine series each reads:
+#: the default criterion first, then its variants (docs/method.md, Measures).
+RUNUP_FIELDS = {"R_over_d": "runup", "R_highest_over_d": "runup_highest_particle",
+                "R_strict_over_d": "runup_strict", "R_film_over_d": "runup_film_tip",
+                "R_linked_over_d": "runup_linked"}
+
+
 def _run_one(args: tuple[Row, dict[str, Any], str, bool]) -> dict[str, Any]:
     from .. import SimulationError, simulate
 
@@ -304,11 +311,8 @@ def _run_one(args: tuple[Row, dict[str, Any], str, bool]) -> dict[str, Any]:
             wall_time_s=time.perf_counter() - t0,
             n_particles=int(run.attrs["n_particles"]),
             H_toe=float(np.nanmax(toe)),
-            R_over_d=float(np.nanmax(s["runup"]) / row.d),
-            R_highest_over_d=float(np.nanmax(s["runup_highest_particle"]) / row.d),
-            R_strict_over_d=float(np.nanmax(s["runup_strict"]) / row.d),
-            R_film_over_d=float(np.nanmax(s["runup_film_tip"]) / row.d),
-            R_linked_over_d=float(np.nanmax(s["runup_linked"]) / row.d),
+            **{field: float(np.nanmax(s[series]) / row.d)
+               for field, series in RUNUP_FIELDS.items()},
             V_L_per_m=run.overtopping_volume,
             leaked_L_per_m=_leaked(run, case),
         )
@@ -381,8 +385,7 @@ def run_validation(
 
 
 #: The record fields an ensemble reports as its members' median.
-MEDIAN_FIELDS = ("sph", "R_over_d", "R_highest_over_d", "R_strict_over_d", "R_film_over_d",
-                 "R_linked_over_d", "V_L_per_m", "H_toe", "leaked_L_per_m", "wall_time_s")
+MEDIAN_FIELDS = ("sph", *RUNUP_FIELDS, "V_L_per_m", "H_toe", "leaked_L_per_m", "wall_time_s")
 
 
 def combine_members(group: Sequence[dict[str, Any]]) -> dict[str, Any]:
