@@ -107,13 +107,13 @@ RunupResult runup(const Particles& P, const CellList& cells, const RunupSpec& sl
   const int nbins = static_cast<int>(std::ceil(reach / dp)) + 1;
   std::vector<int> count(nbins, 0);
   std::vector<double> s_max(nbins, -1.0);
-  std::vector<std::size_t> over;  // fluid particles over the slope
+  std::vector<std::pair<double, std::size_t>> by_s;  // fluid particles over the slope, with s
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (!P.is_fluid(i)) continue;
     const Vec2 d(P.x[i] - A.x(), P.y[i] - A.y());
     const double s = d.dot(t), nn = d.dot(n);
     if (s < s0 || s > reach || nn < -dp || nn > film_cap) continue;
-    over.push_back(i);
+    by_s.emplace_back(s, i);
     const int b = static_cast<int>(s / dp);
     ++count[b];
     s_max[b] = std::max(s_max[b], s);
@@ -122,9 +122,6 @@ RunupResult runup(const Particles& P, const CellList& cells, const RunupSpec& sl
   // The front is where the water reaches along the slope: R is the slope's elevation at the
   // furthest qualifying particle's projection (the wetted line), not the particle's own height.
   auto elevation = [&](double s) { return A.y() + std::min(s, L) * t.y() - swl; };
-  std::vector<std::pair<double, std::size_t>> by_s;
-  by_s.reserve(over.size());
-  for (auto i : over) by_s.emplace_back((Vec2(P.x[i] - A.x(), P.y[i] - A.y())).dot(t), i);
   std::sort(by_s.begin(), by_s.end(),
             [](const auto& a, const auto& b) { return a.first > b.first; });
   bool have_connected = false;
