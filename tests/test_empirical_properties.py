@@ -10,7 +10,7 @@ from collections.abc import Callable
 
 import numpy as np
 import pytest
-from hypothesis import example, given, settings
+from hypothesis import assume, example, given, settings
 from hypothesis import strategies as st
 from overtop import empirical as emp
 
@@ -139,6 +139,10 @@ def test_froude_similarity(name: str, H: float, s: float, u: float, hr: float, r
     scaled = quiet(lambda: f(lam * H, math.sqrt(lam) * T, np.array([lam * rc * H]), cot,
                              lam * hr * H))
     power = 2.0 if name == "PeregrineWilliams" else 1.5
+    # Where the crest is at the run-up limit the overtopping is a difference of nearly equal
+    # terms that rounds to a value 1e-50 of its scale or so, with no relative accuracy left
+    # (e.g. Peregrine-Williams at rc = 0.9999999999999999 H): nothing to compare there.
+    assume(base[0] > 1e-12 * H ** power)
     # Exact in exact arithmetic; near zero freeboard some methods subtract nearly equal terms,
     # which costs up to ~1e-6 relative in float64. A dimensional error would be off by lam^k.
     np.testing.assert_allclose(scaled, base * lam**power, rtol=1e-5, atol=1e-300)
