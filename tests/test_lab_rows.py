@@ -6,11 +6,12 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+import numpy as np
 import overtop
 import pytest
 from overtop.scenes import solitary_beach
 from overtop.validation import build_cases, load_rows, summarise, write_outputs
-from overtop.validation.baldock2012 import TAN_BETA
+from overtop.validation.baldock2012 import TAN_BETA, write_case_files
 
 ROWS = """\
 # Test rows (values made up for the tests): a 1:15 beach with a 0.1 m crest, a 1:5 beach,
@@ -163,32 +164,58 @@ def test_a_wider_crest_lets_less_water_over(tmp_path: Path) -> None:
     assert 0.5 * edge < wide < edge
 
 
+class _FakeRun:
+    """What `overtop.simulate` returns, for a run-up that climbs to `runup` (m): the campaign's
+    bookkeeping tested without running the engine."""
+
+    status = "complete"
+    attrs = {"n_particles": 100}
+    overtopping_volume = 0.0
+    retired: dict = {}
+
+    def __init__(self, runup: float) -> None:
+        n = 5
+        self.series = {"gauge_eta": np.full((n, 3), 0.06), "runup": np.linspace(0, runup, n),
+                       "runup_highest_particle": np.full(n, runup),
+                       "runup_strict": np.full(n, runup), "runup_film_tip": np.full(n, runup),
+                       "runup_linked": np.full(n, runup)}
+
+
+def test_a_row_with_no_laboratory_value_is_predicted(tmp_path: Path,
+                                                     monkeypatch: pytest.MonkeyPatch) -> None:
+    """An empty laboratory cell makes a row to predict (a depth or freeboard not measured
+    yet): it is run through the same template and reported with its value and no error, and
+    the summary's errors are over the rows that have a laboratory value."""
+    from overtop.cli import main
+
+    path = tmp_path / "design.csv"
+    path.write_text("d_m,H_m,tan_beta,R_over_d\n0.2,0.06,0.2,0.5\n0.2,0.04,0.2,\n")
+    measured, predicted = load_rows("runup", path)
+    assert measured.lab == 0.5 and math.isnan(predicted.lab)
+    monkeypatch.setattr(overtop, "simulate", lambda *a, **k: _FakeRun(0.12))  # R/d = 0.6
+    out = tmp_path / "out"
+    assert main(["validation", str(path), "--kind", "runup", "--resolution", "0.03",
+                 "--members", "2", "-o", str(out)]) == 0
+    summary = (out / "design_summary.md").read_text()
+    assert "## runup (1 cases with a laboratory value, 1 predicted, R/d)" in summary
+    assert "| overtop | 20.0 % | 20.0 % | +20.0 % |" in summary
+    assert "| 0.2 | 0.04 | - | 0.2 | 0 | - | 0.600 | - | - | - |" in summary
+    assert "| 0.2 | 0.06 | - | 0.2 | 0 | 0.500 | 0.600 | +20.0 % | +20.0 to +20.0 % |" in summary
+    cases = write_case_files(tmp_path / "cases", 0.03, ("runup",), source=path)
+    assert [("no laboratory value." in c.read_text()) for c in cases] == [False, True]
+
+
 def test_a_front_at_the_end_of_the_slope_fails_the_row(tmp_path: Path,
                                                        monkeypatch: pytest.MonkeyPatch) -> None:
     """A run-up row whose front reached the end of the template's slope has no value (its R is
     only a lower bound): the record says why, and keeps what was measured."""
-    import numpy as np
     from overtop.validation.baldock2012 import Row, _run_one
 
     row = Row("runup", 0.2, 0.06, None, 0.5, math.nan, 0.2)
     (case,) = build_cases([row], 0.03)
     top = case["measure"]["runup"]["slope"][-1][1] - row.d
-
-    class FakeRun:
-        status = "complete"
-        attrs = {"n_particles": 100}
-        overtopping_volume = 0.0
-        retired: dict = {}
-
-        def __init__(self, runup: float) -> None:
-            n = 5
-            self.series = {"gauge_eta": np.full((n, 3), 0.06), "runup": np.linspace(0, runup, n),
-                           "runup_highest_particle": np.full(n, runup),
-                           "runup_strict": np.full(n, runup), "runup_film_tip": np.full(n, runup),
-                           "runup_linked": np.full(n, runup)}
-
     for runup, ok in ((0.5 * top, True), (top, False)):
-        monkeypatch.setattr(overtop, "simulate", lambda *a, r=runup, **k: FakeRun(r))
+        monkeypatch.setattr(overtop, "simulate", lambda *a, r=runup, **k: _FakeRun(r))
         (tmp_path / str(ok)).mkdir()
         record = _run_one((row, case, str(tmp_path / str(ok)), False))
         assert ("error_pct" in record) is ok

@@ -172,6 +172,11 @@ def _cmd_validation(args: argparse.Namespace) -> int:
                   + (f"; members' errors span {s['median_member_range_pct']:.1f} points "
                      "(median over rows)" if "median_member_range_pct" in s else ""),
                   file=sys.stderr)
+        predicted = sum(1 for r in records if r["kind"] == kind and "error_pct" in r
+                        and not math.isfinite(r["lab"]))
+        if predicted:
+            print(f"{kind}: {predicted} rows with no laboratory value, predicted only",
+                  file=sys.stderr)
     return 0 if all("error_pct" in r for r in records) else 1
 
 
@@ -227,8 +232,8 @@ def build_parser() -> argparse.ArgumentParser:
         "and plots against the laboratory. STUDY is baldock2012 (the built-in rows) or a CSV "
         "file of rows: columns d_m, H_m (at the toe), tan_beta, and R_over_d (run-up rows) or "
         "Z_m and V_L_per_m (overtopping rows, L per m of crest); optional crest_width_m and "
-        "reference_R_over_d / reference_V_L_per_m (another model's values); '#' lines are "
-        "comments.")
+        "reference_R_over_d / reference_V_L_per_m (another model's values); an empty lab cell "
+        "is a row to predict (run, no error); '#' lines are comments.")
     p.add_argument("study", metavar="STUDY", help="baldock2012, or a CSV file of rows")
     p.add_argument("--kind", choices=["runup", "overtopping", "all"], default="all")
     p.add_argument("--resolution", default="medium",

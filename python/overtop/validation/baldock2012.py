@@ -49,7 +49,7 @@ class Row:
     d: float  # still-water depth, m
     H: float  # wave height at the toe, m
     Z: float | None  # crest freeboard above still water, m (overtopping)
-    lab: float  # R/d or V (L/m)
+    lab: float  # R/d or V (L/m); NaN: not measured (a row to predict)
     earlier_sph: float  # a reference model's value, same unit (NaN: none)
     tan_beta: float = TAN_BETA  # the beach slope
     crest_width: float = 0.0  # m, the crest behind the slope (overtopping)
@@ -142,8 +142,9 @@ def _rows(kind: str, records: list[dict[str, str]], name: str,
                              "number") from None
 
     overtopping = kind == "overtopping"
+    # an empty lab cell: a row to predict, run and reported without an error
     return [Row(kind, value(r, n, "d_m"), value(r, n, "H_m"),
-                value(r, n, "Z_m") if overtopping else None, value(r, n, lab),
+                value(r, n, "Z_m") if overtopping else None, value(r, n, lab, math.nan),
                 value(r, n, reference, math.nan),
                 tan_beta if tan_beta is not None else value(r, n, "tan_beta"),
                 value(r, n, "crest_width_m", 0.0) if overtopping else 0.0)
@@ -213,9 +214,11 @@ def write_case_files(
             b = f", crest width {r.crest_width:g} m" if r.crest_width > 0.0 else ""
             unit = "R/d" if kind == "runup" else "V, L/m"
             slope = "" if builtin else f", tan beta = {r.tan_beta:g}"
+            lab = (f"laboratory {r.lab:g} ({unit})" if math.isfinite(r.lab)
+                   else "no laboratory value")
             lines = [
                 f"{study}, {kind} row: d = {r.d:g} m, H = {r.H:g} m at the toe{slope}{z}{b}; "
-                f"laboratory {r.lab:g} ({unit}).",
+                f"{lab}.",
                 "Generated from the template (overtop.scenes.solitary_beach) by",
                 f"  overtop validation {source} --write-cases DIR --resolution {resolution}",
             ]
@@ -235,8 +238,9 @@ def write_case_files(
 
 
 def _error_pct(value: float, lab: float) -> float:
-    """Signed error (%) of a value against the laboratory's."""
-    return 100.0 * (value - lab) / lab
+    """Signed error (%) of a value against the laboratory's (NaN for a row with no lab
+    value)."""
+    return 100.0 * (value - lab) / lab if math.isfinite(lab) else math.nan
 
 
 def _leaked(run: Any, case: dict[str, Any]) -> float:
@@ -423,7 +427,8 @@ def summarise(records: Sequence[dict[str, Any]], kind: str) -> dict[str, float]:
     """Mean and max |error| (%), bias (mean signed error, %), for SPH and the reference model
     (the earlier study's, over the rows that have one; NaN where none has); with ensembles also
     the median and largest range of the members' errors (% points)."""
-    ok = [r for r in records if r["kind"] == kind and "error_pct" in r]
+    # the rows with a laboratory value (a row to predict has a NaN error)
+    ok = [r for r in records if r["kind"] == kind and math.isfinite(r.get("error_pct", math.nan))]
     if not ok:
         return {}
     e = np.array([r["error_pct"] for r in ok])
@@ -471,20 +476,28 @@ def write_outputs(records: Sequence[dict[str, Any]], out_dir: str | os.PathLike[
     title = "Baldock et al. (2012)" if baldock else study
     reference = "earlier SPH study" if baldock else "reference"
     lines = [f"# {title}: SPH vs laboratory vs the {reference}", ""]
+    def number(value: float, form: str, unit: str = "") -> str:
+        """A cell; '-' for a row with no laboratory value."""
+        return f"{value:{form}}{unit}" if math.isfinite(value) else "-"
+
     for kind in KINDS:
-        s = summarise(records, kind)
-        if not s:
+        done = [r for r in records if r["kind"] == kind and "error_pct" in r]
+        if not done:
             continue
+        s = summarise(records, kind)
         unit = "R/d" if kind == "runup" else "V (L/m)"
-        lines += [f"## {kind} ({s['cases']} cases, {unit})", "",
-                  "| | mean abs error | max abs error | bias |", "|---|---|---|---|",
-                  f"| overtop | {s['mean_abs_error_pct']:.1f} % | {s['max_abs_error_pct']:.1f} % "
-                  f"| {s['bias_pct']:+.1f} % |"]
-        if math.isfinite(s["earlier_mean_abs_error_pct"]):
+        predicted = len(done) - s.get("cases", 0)
+        lines += [f"## {kind} ({s.get('cases', 0)} cases with a laboratory value"
+                  + (f", {predicted} predicted" if predicted else "") + f", {unit})", ""]
+        if s:
+            lines += ["| | mean abs error | max abs error | bias |", "|---|---|---|---|",
+                      f"| overtop | {s['mean_abs_error_pct']:.1f} % | "
+                      f"{s['max_abs_error_pct']:.1f} % | {s['bias_pct']:+.1f} % |"]
+        if s and math.isfinite(s["earlier_mean_abs_error_pct"]):
             lines += [f"| {reference} | {s['earlier_mean_abs_error_pct']:.1f} % | "
                       f"{s['earlier_max_abs_error_pct']:.1f} % | {s['earlier_bias_pct']:+.1f} % |"]
-        lines += ["", f"Wall time per case: median {s['median_wall_time_s']:.0f} s, "
-                  f"max {s['max_wall_time_s']:.0f} s.", ""]
+        w = [r["wall_time_s"] for r in done]
+        lines += ["", f"Wall time per case: median {np.median(w):.0f} s, max {max(w):.0f} s.", ""]
         if "median_member_range_pct" in s:
             lines += [f"Each row is the median of {s['members']} runs with the wave shifted by a "
                       f"fraction of a spacing; the members' errors span "
@@ -502,12 +515,13 @@ def write_outputs(records: Sequence[dict[str, Any]], out_dir: str | os.PathLike[
                 continue
             z = f"{r['Z']:g}" if r.get("Z") is not None else "-"
             span = (f"{r['error_min_pct']:+.1f} to {r['error_max_pct']:+.1f} %"
-                    if r.get("members", 1) > 1 else "-")
+                    if r.get("members", 1) > 1 and math.isfinite(r["lab"]) else "-")
             where = ("" if baldock else
                      f"{r.get('tan_beta', TAN_BETA):g} | {r.get('crest_width', 0.0):g} | ")
             lines.append(
-                f"| {r['d']:g} | {r['H']:g} | {z} | {where}{r['lab']:.3f} | {r['sph']:.3f} | "
-                f"{r['error_pct']:+.1f} % | {span} | {r['earlier_sph']:.3f} | {r['dp']:.4f} | "
+                f"| {r['d']:g} | {r['H']:g} | {z} | {where}{number(r['lab'], '.3f')} | "
+                f"{r['sph']:.3f} | {number(r['error_pct'], '+.1f', ' %')} | {span} | "
+                f"{number(r['earlier_sph'], '.3f')} | {r['dp']:.4f} | "
                 f"{r['n_particles']} | {r['wall_time_s']:.0f} | "
                 f"{r.get('leaked_L_per_m', float('nan')):.2f} |")
         lines.append("")
