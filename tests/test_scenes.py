@@ -93,6 +93,20 @@ def test_resolution_presets_give_whole_rows() -> None:
         solitary_beach(depth=0.1, height=0.08, tan_beta=0.1)
 
 
+def test_resolution_in_rows_over_the_depth_scales_with_each_depth() -> None:
+    """d/N: N rows over each row's still-water depth, whatever its wave (the validated 14 mm is
+    d/15 at Baldock et al.'s shallower beach, docs/validation.md §4.20); N must be whole."""
+    assert resolution_dp("d/15", 0.21, 0.029) == pytest.approx(0.014)
+    assert resolution_dp("d/15", 0.105, 0.05) == pytest.approx(0.007)
+    assert resolution_dp(" d / 20 ", 0.26, 0.155) == pytest.approx(0.013)
+    for bad in ("d/0", "d/", "d/1.5", "d/x", "h/15"):
+        with pytest.raises(ValueError, match="resolution"):
+            resolution_dp(bad, 0.2, 0.05)
+    case = solitary_beach(depth=0.105, height=0.032, tan_beta=0.1074, resolution="d/15")
+    assert case["resolution"]["dp"] == pytest.approx(0.007)
+    assert build_cases(load_rows("runup")[:1], "d/15")[0]["case"]["name"].endswith("_d15")
+
+
 def test_outputs_from_records(tmp_path: Path) -> None:
     rows = load_rows("runup")[:2]
     records = [

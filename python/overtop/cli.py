@@ -237,7 +237,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("study", metavar="STUDY", help="baldock2012, or a CSV file of rows")
     p.add_argument("--kind", choices=["runup", "overtopping", "all"], default="all")
     p.add_argument("--resolution", default="medium",
-                   help="coarse | medium | fine, or a particle spacing dp in m")
+                   help="coarse | medium | fine, d/N (N particle rows over each row's "
+                   "depth, e.g. d/15) or a particle spacing dp in m")
     p.add_argument("-o", "--output", help="output folder (default runs/STUDY, a row file's "
                    "name without .csv)")
     p.add_argument("-j", "--jobs", type=int, default=1, help="cases run at once")

@@ -65,12 +65,23 @@ class SolitaryGeometry:
 
 
 def resolution_dp(resolution: str | float, depth: float, height: float) -> float:
-    """Particle spacing (m) for a preset name or an explicit spacing."""
+    """Particle spacing (m) for a preset name, ``"d/N"`` (N rows over the still-water depth, a
+    whole number: the spacing scales with each row's depth) or an explicit spacing."""
     if isinstance(resolution, str):
+        rows = resolution.replace(" ", "")
+        if rows.startswith("d/"):
+            try:
+                n = int(rows[2:])
+            except ValueError:
+                n = 0
+            if n < 1:
+                raise ValueError(f"resolution: {resolution!r}: expected d/N with N a whole "
+                                 "number of particle rows over the depth, e.g. d/15")
+            return depth / n
         if resolution not in RESOLUTIONS:
             raise ValueError(
                 f"resolution: unknown preset {resolution!r}; choose one of {sorted(RESOLUTIONS)}"
-                " or give dp in m"
+                ", d/N (N rows over the depth) or give dp in m"
             )
         per_depth, per_height = RESOLUTIONS[resolution]
         # a whole number of rows over the depth, so the still water is filled exactly to d

@@ -177,7 +177,8 @@ def build_cases(
         raise ValueError(f"members: expected an integer >= 1, got {members!r}")
     if not (isinstance(member, int) and 0 <= member < members):
         raise ValueError(f"member: expected an integer in [0, {members}), got {member!r}")
-    tag = resolution if isinstance(resolution, str) else "dp"
+    # the name's resolution tag: the preset, "d15" for d/15, "dp" for a spacing in m
+    tag = resolution.replace("/", "").replace(" ", "") if isinstance(resolution, str) else "dp"
     cases = []
     for r in rows:
         dp = resolution_dp(resolution, r.d, r.H)
