@@ -498,7 +498,8 @@ def write_outputs(records: Sequence[dict[str, Any]], out_dir: str | os.PathLike[
             lines += [f"| {reference} | {s['earlier_mean_abs_error_pct']:.1f} % | "
                       f"{s['earlier_max_abs_error_pct']:.1f} % | {s['earlier_bias_pct']:+.1f} % |"]
         w = [r["wall_time_s"] for r in done]
-        lines += ["", f"Wall time per case: median {np.median(w):.0f} s, max {max(w):.0f} s.", ""]
+        lines += [""] if s else []
+        lines += [f"Wall time per case: median {np.median(w):.0f} s, max {max(w):.0f} s.", ""]
         if "median_member_range_pct" in s:
             lines += [f"Each row is the median of {s['members']} runs with the wave shifted by a "
                       f"fraction of a spacing; the members' errors span "
