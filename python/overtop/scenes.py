@@ -27,7 +27,10 @@ G = 9.81  # m/s2
 #: 128 s). Its run-up (§4.9) is closer than 14 mm's: mean |error| 10.0 %, bias -4.9 % (14 mm:
 #: 10.7-16.6 % in four draws), in a median 368 s and up to 23 minutes for the smallest waves.
 #: Neither is converged: the error moves by 10-20 points per row between neighbouring spacings
-#: and between draws. "coarse" and "fine" are not characterised.
+#: and between draws. "coarse" (9.5-21.7 mm, §4.20, one run per row): overtopping 15.8 %, bias
+#: -12.7 %, in a median 55 s per case; run-up 19.4 %, max 38.4 %, in a median 73 s: a first
+#: look, not a study. "fine" is not characterised. For rows at other depths, "d/N" (N rows
+#: over the depth; the validated 14 mm is d/15 at d = 0.21 m) scales the validated spacing.
 RESOLUTIONS: dict[str, tuple[float, float]] = {
     "coarse": (12.0, 3.0),
     "medium": (20.0, 4.0),
