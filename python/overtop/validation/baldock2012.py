@@ -477,6 +477,7 @@ def write_outputs(records: Sequence[dict[str, Any]], out_dir: str | os.PathLike[
     title = "Baldock et al. (2012)" if baldock else study
     reference = "earlier SPH study" if baldock else "reference"
     lines = [f"# {title}: SPH vs laboratory vs the {reference}", ""]
+
     def number(value: float, form: str, unit: str = "") -> str:
         """A cell; '-' for a row with no laboratory value."""
         return f"{value:{form}}{unit}" if math.isfinite(value) else "-"
@@ -561,8 +562,9 @@ def write_outputs(records: Sequence[dict[str, Any]], out_dir: str | os.PathLike[
             tag = (f"d = {d:g} m" + (f", 1:{1 / tan_beta:.3g}" if len(slopes) > 1 else "")
                    + (f", Z = {z:g} m" if z >= 0.0 else "")
                    + (f", crest {width:g} m" if width > 0.0 else ""))
-            ax.plot(x[sel], [r["lab"] for r in g], "o", color=colour,
-                    label=f"laboratory ({title}), {tag}")
+            if any(math.isfinite(r["lab"]) for r in g):  # not for rows to predict only
+                ax.plot(x[sel], [r["lab"] for r in g], "o", color=colour,
+                        label=f"laboratory ({title}), {tag}")
             if any(math.isfinite(r["earlier_sph"]) for r in g):
                 ax.plot(x[sel], [r["earlier_sph"] for r in g], "s", mfc="none", color=colour,
                         alpha=0.7, label=f"{reference}, {tag}")
