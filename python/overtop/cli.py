@@ -121,7 +121,7 @@ def _cmd_validation(args: argparse.Namespace) -> int:
         resolution = float(args.resolution)
     except ValueError:
         pass
-    from .validation.baldock2012 import STUDY, load_rows, study_name
+    from .validation.baldock2012 import STUDY, load_rows, predicted_rows, study_name
 
     source = args.study
     if source != STUDY:
@@ -172,9 +172,7 @@ def _cmd_validation(args: argparse.Namespace) -> int:
                   + (f"; members' errors span {s['median_member_range_pct']:.1f} points "
                      "(median over rows)" if "median_member_range_pct" in s else ""),
                   file=sys.stderr)
-        predicted = sum(1 for r in records if r["kind"] == kind and "error_pct" in r
-                        and not math.isfinite(r["lab"]))
-        if predicted:
+        if predicted := len(predicted_rows(records, kind)):
             print(f"{kind}: {predicted} rows with no laboratory value, predicted only",
                   file=sys.stderr)
     return 0 if all("error_pct" in r for r in records) else 1

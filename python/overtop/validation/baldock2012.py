@@ -424,12 +424,19 @@ def combine_members(group: Sequence[dict[str, Any]]) -> dict[str, Any]:
     return first
 
 
+def predicted_rows(records: Sequence[dict[str, Any]], kind: str) -> list[dict[str, Any]]:
+    """The finished rows of a kind with no laboratory value: rows to predict, reported with
+    their value and no error (:func:`summarise` leaves them out)."""
+    return [r for r in records
+            if r["kind"] == kind and "error_pct" in r and not math.isfinite(r["lab"])]
+
+
 def summarise(records: Sequence[dict[str, Any]], kind: str) -> dict[str, float]:
     """Mean and max |error| (%), bias (mean signed error, %), for SPH and the reference model
     (the earlier study's, over the rows that have one; NaN where none has); with ensembles also
     the median and largest range of the members' errors (% points)."""
-    # the rows with a laboratory value (a row to predict has a NaN error)
-    ok = [r for r in records if r["kind"] == kind and math.isfinite(r.get("error_pct", math.nan))]
+    ok = [r for r in records  # the finished rows with a laboratory value
+          if r["kind"] == kind and "error_pct" in r and math.isfinite(r["lab"])]
     if not ok:
         return {}
     e = np.array([r["error_pct"] for r in ok])
@@ -488,7 +495,7 @@ def write_outputs(records: Sequence[dict[str, Any]], out_dir: str | os.PathLike[
             continue
         s = summarise(records, kind)
         unit = "R/d" if kind == "runup" else "V (L/m)"
-        predicted = len(done) - s.get("cases", 0)
+        predicted = len(predicted_rows(records, kind))
         lines += [f"## {kind} ({s.get('cases', 0)} cases with a laboratory value"
                   + (f", {predicted} predicted" if predicted else "") + f", {unit})", ""]
         if s:
